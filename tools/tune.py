@@ -1,44 +1,64 @@
 #!/usr/bin/python3
-"""Gain tuning by one documented, repeatable procedure, the same for every controller.
+"""usvsim's one gain-tuning procedure, the same for every controller.
 
-usage: tools/tune.py CONTROLLER [--evals N] [--case scenarios/paper/calm.yaml] [--seed S]
-                     [--out tune-out] [--usvsim build/bin/usvsim]
+usage: tools/tune.py CONTROLLER [--evals N] [--lambda-ah L] [--seeds 1,2,3]
+                     [--cases scenarios/paper/calm.yaml,scenarios/paper/current.yaml]
+                     [--no-delay-comp] [--jobs J] [--duration S] [--out tune-out]
+                     [--usvsim build/bin/usvsim] [--write FILE]
 
-Procedure (the same budget and objective for ADRC and PID):
-  1. Start from the plugin's documented defaults plus the gains already in
-     scenarios/paper/controllers/CONTROLLER.yaml.
-  2. Objective J = RMS cross-track error [m] of the calm case, on the whole route, plus
-     a penalty of 100 if the run does not complete the route, fails or collides.
-     Battery use is NOT in J; it is reported, so that the comparison of energy stays honest.
-  3. Coordinate search over the listed gains, in the fixed order below: for each gain try
-     x*f and x/f (f = 2 on the first sweep, then sqrt(f) each sweep), keep the best, until
-     the evaluation budget (default 48 runs, the same for every controller) is used up.
-  4. Print the best config as a YAML map to paste into the controller file, and the
-     history as CSV.
-Deterministic: the scenario seed is fixed, so the same budget gives the same result.
+The procedure (docs/TUNING.md states it in full; every controller gets exactly this):
+  1. Start point: the plugin's documented defaults (the comment block at the top of
+     controllers/CONTROLLER/CONTROLLER.cpp; START below repeats them so that the search has
+     a value to multiply). Nothing hand-tuned goes in.
+  2. Searched: every gain the plugin exposes that has a non-zero default, filter and
+     anti-windup constants included (PID: kp, ki, kd, tf, tt per channel; ADRC: TD r0,
+     ESO bandwidth wo, fal delta, b0 scale, NLSEF c, r1, h1 per channel, surge kp).
+     Keys whose default is 0 (PID surge.kd) cannot be searched multiplicatively and stay 0.
+  3. Objective, over every case in --cases and every seed in --seeds (default: the calm and
+     the 0.5 m/s current cases, seeds 1, 2, 3: six full-route runs per evaluation):
+        J = mean(RMS XTE [m]) + lambda * mean(motor Ah)  (+ 100 per failed, incomplete or
+                                                           colliding run)
+     lambda defaults to 0.01 m/Ah: one ampere-hour over the 800 m route weighs as much as
+     one centimetre of RMS cross-track error. lambda = 0 gives the XTE-only tuning.
+  4. Coordinate search in the fixed order of START: for each gain try x*f and x/f
+     (f = 2 on the first sweep; f -> sqrt(f) after a sweep without improvement), keep the
+     first improvement, until the budget of --evals evaluations (default 80, the same for
+     every controller) is used or f < 1.02.
+  5. Output: history.csv (every evaluation), best.yaml (the controller file to commit, with
+     the command, J, the XTE and Ah of the best point in its header), and a summary line.
+Deterministic: fixed seeds and cases, fixed order, so the same budget gives the same result.
 """
 import argparse
+import concurrent.futures
 import csv
+import datetime
 import json
 import math
 import os
 import subprocess
 import sys
 
-# The gains searched per controller (channel.key) and the defaults they start from when the
-# controller file does not set them (the plugin's documented defaults, see adrc.cpp/pid.cpp).
-SEARCH = {
+# Start values = the plugins' documented defaults (see the header comments of
+# controllers/adrc/adrc.cpp and controllers/pid/pid.cpp). b0_scale multiplies the plugin's
+# geometry-derived b0, so the search needs no copy of the vessel's numbers.
+START = {
     "adrc": {
         "heading.wo": 3.0, "heading.r1": 0.3, "heading.h1": 1.5, "heading.c": 1.0,
+        "heading.r0": 0.2, "heading.delta": 0.05, "heading.b0_scale": 1.0,
         "lateral.wo": 2.0, "lateral.r1": 0.05, "lateral.h1": 2.5, "lateral.c": 1.0,
-        "surge.kp": 1.0,
+        "lateral.r0": 0.05, "lateral.delta": 0.05, "lateral.b0_scale": 1.0,
+        "surge.kp": 1.0, "surge.wo": 4.0, "surge.r0": 0.3, "surge.delta": 0.05,
+        "surge.b0_scale": 1.0,
     },
     "pid": {
-        "heading.kp": 70.0, "heading.kd": 180.0, "heading.ki": 8.0,
-        "lateral.kp": 30.0, "lateral.kd": 200.0, "lateral.ki": 2.0,
-        "surge.kp": 200.0, "surge.ki": 50.0,
+        "heading.kp": 70.0, "heading.kd": 180.0, "heading.ki": 8.0, "heading.tf": 0.2,
+        "heading.tt": 3.0,
+        "lateral.kp": 30.0, "lateral.kd": 200.0, "lateral.ki": 2.0, "lateral.tf": 0.3,
+        "lateral.tt": 5.0,
+        "surge.kp": 200.0, "surge.ki": 50.0, "surge.tf": 0.2, "surge.tt": 2.0,
     },
 }
+PENALTY = 100.0
 
 
 def to_yaml_map(cfg):
@@ -53,65 +73,127 @@ def to_yaml_map(cfg):
     return "{" + ", ".join(parts) + "}"
 
 
-def evaluate(args, ctrl, cfg, n):
-    d = os.path.join(args.out, f"eval{n:03d}")
-    os.makedirs(d, exist_ok=True)
-    scen = os.path.join(d, "scenario.yaml")
+def one_run(args, ctrl, cfg, folder, case, seed):
+    os.makedirs(folder, exist_ok=True)
+    scen = os.path.join(folder, "scenario.yaml")
     with open(scen, "w") as f:
-        f.write(f"base: {os.path.abspath(args.case)}\nname: tune\nseed: {args.seed}\n"
+        f.write(f"base: {os.path.abspath(case)}\nname: tune\nseed: {seed}\n"
                 f"controller:\n  plugin: {ctrl}\n  config: {to_yaml_map(cfg)}\n")
-    p = subprocess.run([args.usvsim, "run", scen, "--out", d, "-q"], capture_output=True, text=True)
+        if args.no_delay_comp:
+            f.write("allocation: {delay_compensation: false}\n")
+    cmd = [args.usvsim, "run", scen, "--out", folder, "-q"]
+    if args.duration:
+        cmd += ["--duration", str(args.duration)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
     try:
-        with open(os.path.join(d, "summary.json")) as f:
+        with open(os.path.join(folder, "summary.json")) as f:
             s = json.load(f)
     except (OSError, ValueError):
-        return 1e9, {"error": p.stderr.strip()[:200]}
-    ok = s.get("completed") and not s.get("failed") and s.get("collisions", 0) == 0
-    j = s["rms_xte_m"] + (0.0 if ok else 100.0)
-    return j, s
+        return None, p.stderr.strip()[:300]
+    ok = bool(s.get("completed")) and not s.get("failed") and s.get("collisions", 0) == 0
+    if args.duration:  # a shortened smoke run cannot complete the route
+        ok = not s.get("failed") and s.get("collisions", 0) == 0
+    ah = s.get("motor_Ah", s.get("battery_Ah", float("nan")))
+    return (s["rms_xte_m"], ah, ok), ""
+
+
+def evaluate(args, pool, ctrl, cfg, n):
+    futs = []
+    for ci, case in enumerate(args.cases):
+        for seed in args.seeds:
+            d = os.path.join(args.out, f"eval{n:03d}", f"c{ci}_s{seed}")
+            futs.append(pool.submit(one_run, args, ctrl, cfg, d, case, seed))
+    xte, ah, bad, err = [], [], 0, ""
+    for fu in futs:
+        r, e = fu.result()
+        if r is None:
+            bad += 1
+            err = err or e
+            continue
+        xte.append(r[0])
+        ah.append(r[1])
+        bad += 0 if r[2] else 1
+    if not xte:
+        return 1e9, float("nan"), float("nan"), bad, err
+    mx, ma = sum(xte) / len(xte), sum(ah) / len(ah)
+    return mx + args.lambda_ah * ma + PENALTY * bad, mx, ma, bad, err
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("controller", choices=sorted(SEARCH))
-    ap.add_argument("--evals", type=int, default=48)
-    ap.add_argument("--case", default="scenarios/paper/calm.yaml")
-    ap.add_argument("--seed", type=int, default=1)
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("controller", choices=sorted(START))
+    ap.add_argument("--evals", type=int, default=80)
+    ap.add_argument("--lambda-ah", type=float, default=0.01, help="m of RMS XTE per motor Ah")
+    ap.add_argument("--seeds", default="1,2,3")
+    ap.add_argument("--cases", default="scenarios/paper/calm.yaml,scenarios/paper/current.yaml")
+    ap.add_argument("--no-delay-comp", action="store_true")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--duration", type=float, default=0.0, help="shorten runs (smoke tests)")
     ap.add_argument("--out", default="tune-out")
     ap.add_argument("--usvsim", default="build/bin/usvsim")
+    ap.add_argument("--write", default="", help="also write best.yaml to this path")
     args = ap.parse_args()
-    args.out = os.path.join(args.out, args.controller)
+    if args.evals < 1 or args.lambda_ah < 0 or args.jobs < 1:
+        ap.error("--evals and --jobs must be >= 1 and --lambda-ah >= 0")
+    args.seeds = [int(s) for s in args.seeds.split(",") if s]
+    args.cases = [c for c in args.cases.split(",") if c]
+    tag = f"{args.controller}_l{args.lambda_ah:g}" + ("_nodc" if args.no_delay_comp else "")
+    args.out = os.path.join(args.out, tag)
     os.makedirs(args.out, exist_ok=True)
-    cfg = dict(SEARCH[args.controller])
-    n = 0
-    best, info = evaluate(args, args.controller, cfg, n)
-    history = [(n, best, info.get("battery_Ah", float("nan")), to_yaml_map(cfg))]
-    print(f"start J={best:.4f} {to_yaml_map(cfg)}", flush=True)
-    f = 2.0
-    while n < args.evals - 1:
-        improved = False
-        for key in SEARCH[args.controller]:
-            for factor in (f, 1.0 / f):
-                if n >= args.evals - 1:
-                    break
-                trial = dict(cfg)
-                trial[key] = cfg[key] * factor
-                n += 1
-                j, s = evaluate(args, args.controller, trial, n)
-                history.append((n, j, s.get("battery_Ah", float("nan")), to_yaml_map(trial)))
-                if j < best - 1e-6:
-                    best, cfg, improved = j, trial, True
-                    print(f"eval {n}: J={j:.4f} ({key} x{factor:.3g}) battery={s.get('battery_Ah', 0):.4f} Ah",
-                          flush=True)
-                    break
-        f = math.sqrt(f) if not improved or f > 1.05 else f
-        if f < 1.02:
-            break
+    keys = list(START[args.controller])
+    cfg = dict(START[args.controller])
+    history = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        n = 0
+        best = evaluate(args, pool, args.controller, cfg, n)
+        if best[0] >= 1e9:
+            print(f"tune: the start point did not run: {best[4]}", file=sys.stderr)
+            return 1
+        history.append((n, *best[:4], to_yaml_map(cfg)))
+        print(f"start J={best[0]:.4f} xte={best[1]:.4f} m Ah={best[2]:.3f} failed={best[3]}",
+              flush=True)
+        f = 2.0
+        while n < args.evals - 1 and f >= 1.02:
+            improved = False
+            for key in keys:
+                for factor in (f, 1.0 / f):
+                    if n >= args.evals - 1:
+                        break
+                    trial = dict(cfg)
+                    trial[key] = cfg[key] * factor
+                    n += 1
+                    r = evaluate(args, pool, args.controller, trial, n)
+                    history.append((n, *r[:4], to_yaml_map(trial)))
+                    if r[0] < best[0] - 1e-6:
+                        best, cfg, improved = r, trial, True
+                        print(f"eval {n}: J={r[0]:.4f} xte={r[1]:.4f} m Ah={r[2]:.3f} "
+                              f"({key} x{factor:.3g})", flush=True)
+                        break
+            if not improved:
+                f = math.sqrt(f)
     with open(os.path.join(args.out, "history.csv"), "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["eval", "J", "battery_Ah", "config"])
+        w.writerow(["eval", "J", "mean_rms_xte_m", "mean_motor_Ah", "failed_runs", "config"])
         w.writerows(history)
-    print(f"best J = {best:.4f} after {n + 1} runs")
+    argv = " ".join(a for a in sys.argv[1:] if not a.startswith("--write"))
+    text = (
+        f"# {args.controller} gains from the project's tuning procedure (docs/TUNING.md):\n"
+        f"#   /usr/bin/python3 tools/tune.py {argv}\n"
+        f"# cases {', '.join(args.cases)}; seeds {args.seeds}; lambda = {args.lambda_ah:g} m/Ah;"
+        f" delay compensation {'off' if args.no_delay_comp else 'on'}; {n + 1} evaluations.\n"
+        f"# start J = {history[0][1]:.4f} (xte {history[0][2]:.4f} m, {history[0][3]:.3f} motor Ah)"
+        f" -> best J = {best[0]:.4f} (xte {best[1]:.4f} m, {best[2]:.3f} motor Ah),"
+        f" {datetime.date.today().isoformat()}.\n"
+        f"controller:\n  plugin: {args.controller}\n  config: {to_yaml_map(cfg)}\n")
+    if args.no_delay_comp:
+        text += "allocation: {delay_compensation: false}\n"
+    with open(os.path.join(args.out, "best.yaml"), "w") as fh:
+        fh.write(text)
+    if args.write:
+        with open(args.write, "w") as fh:
+            fh.write(text)
+    print(f"best J = {best[0]:.4f} (xte {best[1]:.4f} m, motor {best[2]:.3f} Ah) after {n + 1} "
+          f"evaluations")
     print(f"config: {to_yaml_map(cfg)}")
     return 0
 
