@@ -1,5 +1,6 @@
-// L1 guidance (Park, Deyst & How 2004) with the PX4 / ArduPilot period-damping rule; the
-// law and its conventions are written out in guidance.hpp.
+// Guidance laws (l1: Park, Deyst & How 2004/2007 with the PX4 period/damping rule; pursuit:
+// the previous release's bearing-to-the-L1-point law); the laws and their conventions are
+// written out in guidance.hpp.
 #include "usvsim/guidance.hpp"
 
 #include <algorithm>
@@ -15,126 +16,272 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 void require(bool ok, const char* name, const char* form) {
-  if (!ok) throw std::invalid_argument(std::string("L1 guidance: ") + name + " must be " + form);
+  if (!ok) throw std::invalid_argument(std::string("guidance: ") + name + " must be " + form);
 }
+
+void check(const GuidanceParams& p, double mission_speed) {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  require(finite(mission_speed) && mission_speed > 0.0, "mission_speed", "> 0 m/s");
+  require(finite(p.period) && p.period > 0.0, "period", "> 0 s");
+  require(finite(p.damping) && p.damping > 0.0, "damping", "> 0");
+  require(finite(p.min_l1) && p.min_l1 > 0.0, "min_l1", "> 0 m");
+  require(finite(p.max_intercept_deg) && p.max_intercept_deg > 0.0 && p.max_intercept_deg <= 90.0,
+          "max_intercept_deg", "in (0, 90] deg");
+  require(finite(p.corner_lateral_accel) && p.corner_lateral_accel > 0.0, "corner_lateral_accel",
+          "> 0 m/s^2");
+  require(finite(p.min_speed_fraction) && p.min_speed_fraction > 0.0 && p.min_speed_fraction <= 1.0,
+          "min_speed_fraction", "in (0, 1]");
+  require(finite(p.lookahead_time) && p.lookahead_time >= 0.0, "lookahead_time", ">= 0 s");
+  require(finite(p.crab_filter_time) && p.crab_filter_time >= 0.0, "crab_filter_time", ">= 0 s");
+  require(finite(p.heading_lead_time) && p.heading_lead_time >= 0.0, "heading_lead_time", ">= 0 s");
+  require(finite(p.max_course_lead_deg) && p.max_course_lead_deg > 0.0 &&
+              p.max_course_lead_deg <= 180.0,
+          "max_course_lead_deg", "in (0, 180] deg");
+  require(finite(p.min_course_speed) && p.min_course_speed >= 0.0, "min_course_speed", ">= 0 m/s");
+  require(finite(p.tracker.window) && p.tracker.window > 0.0, "tracker.window", "> 0 m");
+  require(finite(p.tracker.end_tolerance) && p.tracker.end_tolerance >= 0.0,
+          "tracker.end_tolerance", ">= 0 m");
+}
+
+// What both laws share: the closest-point tracker, the course and drift estimate, the L1
+// reference point and the corner speed. Fills everything in GuidanceOutput except psi_ref,
+// a_lat_cmd and course_ref.
+class LookAhead {
+ public:
+  LookAhead(const Path& path, double mission_speed, const GuidanceParams& params)
+      : path_(&path),
+        mission_speed_(mission_speed),
+        params_(params),
+        sin_max_intercept_(std::sin(params.max_intercept_deg * kPi / 180.0)),
+        tracker_(path, params.tracker) {}
+
+  void reset(GuidanceOutput& out) {
+    tracker_.reset();
+    drift_init_ = false;
+    out = GuidanceOutput{};
+    out.u_ref = mission_speed_;
+    out.psi_ref = path_->start().psi;
+    out.course_ref = out.psi_ref;
+    out.track = tracker_.last();
+  }
+
+  // Returns whether the course over ground is defined (V >= min_course_speed) and gives the
+  // bearing from the vessel to the reference point.
+  bool update(const GuidanceInput& in, GuidanceOutput& out, double& bearing) {
+    const TrackPoint& tp = tracker_.update(in.x_N, in.y_N);
+    out.track = tp;
+
+    const double V = std::hypot(in.v_N, in.v_E);
+    const bool have_course = V >= params_.min_course_speed && V > 0.0;
+    const double chi = have_course ? std::atan2(in.v_E, in.v_N) : in.psi;
+    out.ground_speed = V;
+    out.course = wrap_pi(chi);
+
+    // Drift angle: first-order low-pass of beta_m = chi - psi (backward Euler, exact for a
+    // constant input), frozen while the course is undefined.
+    if (have_course) {
+      const double beta_m = wrap_pi(chi - in.psi);
+      if (!drift_init_) {
+        out.drift = beta_m;
+        drift_init_ = true;
+      } else {
+        const double k = in.dt / (params_.crab_filter_time + in.dt);
+        out.drift = wrap_pi(out.drift + k * wrap_pi(beta_m - out.drift));
+      }
+    }
+
+    // L1 distance, lengthened far from the path to cap the intercept angle.
+    const double L1 = std::max(l1_distance(params_, V), std::abs(tp.xte) / sin_max_intercept_);
+    out.l1_distance = L1;
+
+    // Reference point: first s ahead of the closest point with |P(s) - p| = L1 (march, then
+    // bisect). At the closest point the distance is |xte| < L1, so a crossing lies ahead; the
+    // straight extension beyond the path end guarantees one.
+    const auto dist2 = [&](double s) {
+      const Pose2N p = path_->pose_at(s);
+      const double dx = p.x - in.x_N;
+      const double dy = p.y - in.y_N;
+      return dx * dx + dy * dy;
+    };
+    const double L1sq = L1 * L1;
+    const double h = L1 / 4.0;
+    double s_lo = tp.s;
+    double s_hi = tp.s;
+    bool bracketed = false;
+    for (int i = 0; i < 64; ++i) {
+      s_hi = s_lo + h;
+      if (dist2(s_hi) >= L1sq) {
+        bracketed = true;
+        break;
+      }
+      s_lo = s_hi;
+    }
+    if (bracketed) {
+      for (int i = 0; i < 48 && s_hi - s_lo > 1e-7; ++i) {
+        const double mid = 0.5 * (s_lo + s_hi);
+        if (dist2(mid) >= L1sq) {
+          s_hi = mid;
+        } else {
+          s_lo = mid;
+        }
+      }
+    }
+    const Pose2N ref = path_->pose_at(s_hi);
+    out.ref_point = {ref.x, ref.y};
+    out.ref_s = s_hi;
+    bearing = std::atan2(ref.y - in.y_N, ref.x - in.x_N);
+    out.eta = wrap_pi(bearing - chi);
+
+    // Surge-speed setpoint from the curvature ahead.
+    const double ahead = std::max(L1, mission_speed_ * params_.lookahead_time);
+    out.lookahead_curvature = path_->max_abs_curvature(tp.s, tp.s + ahead);
+    out.u_ref = corner_speed(params_, mission_speed_, out.lookahead_curvature);
+    out.lateral_offset_ref = 0.0;
+    return have_course;
+  }
+
+  [[nodiscard]] const PathTracker& tracker() const { return tracker_; }
+  [[nodiscard]] const GuidanceParams& params() const { return params_; }
+  [[nodiscard]] double mission_speed() const { return mission_speed_; }
+
+ private:
+  const Path* path_;
+  double mission_speed_;
+  GuidanceParams params_;
+  double sin_max_intercept_;
+  PathTracker tracker_;
+  bool drift_init_ = false;
+};
+
+// Park, Deyst & How's lateral acceleration with the PX4 gain K = 4 zeta^2 and the curvature
+// feed-forward that keeps a circle the equilibrium for K != 2 (guidance.hpp), m/s^2.
+double l1_lateral_accel(const GuidanceParams& p, const GuidanceOutput& out) {
+  const double V = out.ground_speed;
+  const double K = 4.0 * p.damping * p.damping;
+  return K * V * V / out.l1_distance * std::sin(out.eta) +
+         (1.0 - 0.5 * K) * V * V * out.track.curvature;
+}
+
+class PursuitGuidance final : public GuidanceLaw {
+ public:
+  PursuitGuidance(const Path& path, double mission_speed, const GuidanceParams& params)
+      : look_(path, mission_speed, params) {
+    PursuitGuidance::reset();
+  }
+  [[nodiscard]] GuidanceLawKind kind() const override { return GuidanceLawKind::pursuit; }
+  void reset() override { look_.reset(out_); }
+  const GuidanceOutput& update(const GuidanceInput& in) override {
+    double bearing = 0.0;
+    const bool have_course = look_.update(in, out_, bearing);
+    out_.a_lat_cmd = l1_lateral_accel(look_.params(), out_);  // reported, not used
+    out_.course_ref = wrap_pi(bearing);
+    // Crab on: steer the heading so that the course (heading + drift) points at P_ref.
+    const bool crab = look_.params().crab_compensation && have_course;
+    out_.psi_ref = wrap_pi(bearing - (crab ? out_.drift : 0.0));
+    return out_;
+  }
+  [[nodiscard]] const GuidanceOutput& last() const override { return out_; }
+  [[nodiscard]] const PathTracker& tracker() const override { return look_.tracker(); }
+  [[nodiscard]] const GuidanceParams& params() const override { return look_.params(); }
+  [[nodiscard]] double mission_speed() const override { return look_.mission_speed(); }
+
+ private:
+  LookAhead look_;
+  GuidanceOutput out_;
+};
+
+class L1Guidance final : public GuidanceLaw {
+ public:
+  L1Guidance(const Path& path, double mission_speed, const GuidanceParams& params)
+      : look_(path, mission_speed, params), max_lead_(params.max_course_lead_deg * kPi / 180.0) {
+    L1Guidance::reset();
+  }
+  [[nodiscard]] GuidanceLawKind kind() const override { return GuidanceLawKind::l1; }
+  void reset() override {
+    look_.reset(out_);
+    course_rate_ = 0.0;
+    course_init_ = false;
+  }
+  const GuidanceOutput& update(const GuidanceInput& in) override {
+    const GuidanceParams& p = look_.params();
+    double bearing = 0.0;
+    const bool have_course = look_.update(in, out_, bearing);
+    if (!have_course) {
+      // The course of a (nearly) stopped vessel is undefined: point the bow at P_ref and
+      // hold the course state there, so that the law starts from it once under way.
+      out_.a_lat_cmd = 0.0;
+      course_rate_ = 0.0;
+      out_.course_ref = wrap_pi(bearing);
+      out_.psi_ref = out_.course_ref;
+      course_init_ = true;
+      return out_;
+    }
+    const double V = out_.ground_speed;
+    const double chi_hat = in.psi + out_.drift;  // estimated course (filtered drift)
+    double chi_d = out_.course_ref;
+    if (!course_init_) {
+      chi_d = out_.course;
+      course_init_ = true;
+    } else {
+      chi_d += in.dt * course_rate_;  // forward Euler of chi_d' = a / V
+    }
+    // Anti-windup: the desired course stays within max_lead of the estimated course.
+    const double lead = std::clamp(wrap_pi(chi_d - chi_hat), -max_lead_, max_lead_);
+    out_.course_ref = wrap_pi(chi_hat + lead);
+
+    out_.a_lat_cmd = l1_lateral_accel(p, out_);
+    course_rate_ = out_.a_lat_cmd / V;
+    const double beta = p.crab_compensation ? out_.drift : 0.0;
+    out_.psi_ref = wrap_pi(out_.course_ref - beta + p.heading_lead_time * course_rate_);
+    return out_;
+  }
+  [[nodiscard]] const GuidanceOutput& last() const override { return out_; }
+  [[nodiscard]] const PathTracker& tracker() const override { return look_.tracker(); }
+  [[nodiscard]] const GuidanceParams& params() const override { return look_.params(); }
+  [[nodiscard]] double mission_speed() const override { return look_.mission_speed(); }
+
+ private:
+  LookAhead look_;
+  double max_lead_;
+  double course_rate_ = 0.0;  // rad/s, a_cmd / V of the previous update
+  bool course_init_ = false;
+  GuidanceOutput out_;
+};
 
 }  // namespace
 
-double l1_distance(const L1Params& params, double ground_speed) {
-  // PX4 / ArduPilot: L1 = (1/pi) * damping * period * V.
+std::string_view to_string(GuidanceLawKind law) {
+  switch (law) {
+    case GuidanceLawKind::l1:
+      return "l1";
+    case GuidanceLawKind::pursuit:
+      return "pursuit";
+  }
+  return "?";
+}
+
+double l1_distance(const GuidanceParams& params, double ground_speed) {
+  // PX4 ECL L1: L1 = L1_ratio * V, L1_ratio = (1/pi) * damping * period.
   return std::max(params.min_l1, params.damping * params.period * ground_speed / kPi);
 }
 
-double corner_speed(const L1Params& params, double mission_speed, double kappa_abs) {
+double corner_speed(const GuidanceParams& params, double mission_speed, double kappa_abs) {
   double u = mission_speed;
   // Steady turn: u^2 |kappa| = a_lat  =>  u = sqrt(a_lat / |kappa|).
   if (kappa_abs > 0.0) u = std::min(u, std::sqrt(params.corner_lateral_accel / kappa_abs));
   return std::max(u, params.min_speed_fraction * mission_speed);
 }
 
-L1Guidance::L1Guidance(const Path& path, double mission_speed, L1Params params)
-    : path_(&path),
-      mission_speed_(mission_speed),
-      params_(params),
-      sin_max_intercept_(std::sin(params.max_intercept_deg * kPi / 180.0)),
-      tracker_(path, params.tracker) {
-  require(std::isfinite(mission_speed) && mission_speed > 0.0, "mission_speed", "> 0 m/s");
-  require(std::isfinite(params.period) && params.period > 0.0, "period", "> 0 s");
-  require(std::isfinite(params.damping) && params.damping > 0.0, "damping", "> 0");
-  require(std::isfinite(params.min_l1) && params.min_l1 > 0.0, "min_l1", "> 0 m");
-  require(std::isfinite(params.max_intercept_deg) && params.max_intercept_deg > 0.0 &&
-              params.max_intercept_deg <= 90.0,
-          "max_intercept_deg", "in (0, 90] deg");
-  require(std::isfinite(params.corner_lateral_accel) && params.corner_lateral_accel > 0.0,
-          "corner_lateral_accel", "> 0 m/s^2");
-  require(std::isfinite(params.min_speed_fraction) && params.min_speed_fraction > 0.0 &&
-              params.min_speed_fraction <= 1.0,
-          "min_speed_fraction", "in (0, 1]");
-  require(std::isfinite(params.lookahead_time) && params.lookahead_time >= 0.0, "lookahead_time",
-          ">= 0 s");
-  require(std::isfinite(params.min_course_speed) && params.min_course_speed >= 0.0,
-          "min_course_speed", ">= 0 m/s");
-  require(std::isfinite(params.tracker.window) && params.tracker.window > 0.0, "tracker.window",
-          "> 0 m");
-  require(std::isfinite(params.tracker.end_tolerance) && params.tracker.end_tolerance >= 0.0,
-          "tracker.end_tolerance", ">= 0 m");
-  reset();
-}
-
-void L1Guidance::reset() {
-  tracker_.reset();
-  out_ = GuidanceOutput{};
-  out_.u_ref = mission_speed_;
-  out_.psi_ref = path_->start().psi;
-  out_.track = tracker_.last();
-}
-
-const GuidanceOutput& L1Guidance::update(const GuidanceInput& in) {
-  const TrackPoint& tp = tracker_.update(in.x_N, in.y_N);
-  out_.track = tp;
-
-  const double V = std::hypot(in.v_N, in.v_E);
-  const bool have_course = V >= params_.min_course_speed && V > 0.0;
-  const double chi = have_course ? std::atan2(in.v_E, in.v_N) : in.psi;
-  out_.ground_speed = V;
-  out_.course = wrap_pi(chi);
-
-  // L1 distance, lengthened far from the path to cap the intercept angle.
-  const double L1 = std::max(l1_distance(params_, V), std::abs(tp.xte) / sin_max_intercept_);
-  out_.l1_distance = L1;
-
-  // Reference point: first s ahead of the closest point with |P(s) - p| = L1 (march, then
-  // bisect). At the closest point the distance is |xte| < L1, so a crossing lies ahead; the
-  // straight extension beyond the path end guarantees one.
-  const auto dist2 = [&](double s) {
-    const Pose2N p = path_->pose_at(s);
-    const double dx = p.x - in.x_N;
-    const double dy = p.y - in.y_N;
-    return dx * dx + dy * dy;
-  };
-  const double L1sq = L1 * L1;
-  const double h = L1 / 4.0;
-  double s_lo = tp.s;
-  double s_hi = tp.s;
-  bool bracketed = false;
-  for (int i = 0; i < 64; ++i) {
-    s_hi = s_lo + h;
-    if (dist2(s_hi) >= L1sq) {
-      bracketed = true;
-      break;
-    }
-    s_lo = s_hi;
+std::unique_ptr<GuidanceLaw> make_guidance(const Path& path, double mission_speed,
+                                           const GuidanceParams& params) {
+  check(params, mission_speed);
+  switch (params.law) {
+    case GuidanceLawKind::l1:
+      return std::make_unique<L1Guidance>(path, mission_speed, params);
+    case GuidanceLawKind::pursuit:
+      return std::make_unique<PursuitGuidance>(path, mission_speed, params);
   }
-  if (bracketed) {
-    for (int i = 0; i < 48 && s_hi - s_lo > 1e-7; ++i) {
-      const double mid = 0.5 * (s_lo + s_hi);
-      if (dist2(mid) >= L1sq) {
-        s_hi = mid;
-      } else {
-        s_lo = mid;
-      }
-    }
-  }
-  const Pose2N ref = path_->pose_at(s_hi);
-  out_.ref_point = {ref.x, ref.y};
-  out_.ref_s = s_hi;
-
-  const double bearing = std::atan2(ref.y - in.y_N, ref.x - in.x_N);
-  out_.eta = wrap_pi(bearing - chi);
-  out_.a_lat_cmd = 4.0 * params_.damping * params_.damping * V * V / L1 * std::sin(out_.eta);
-  if (params_.crab_compensation && have_course) {
-    // Steer the heading so that the course (heading + crab angle) points at P_ref.
-    out_.psi_ref = wrap_pi(bearing - wrap_pi(chi - in.psi));
-  } else {
-    out_.psi_ref = wrap_pi(bearing);
-  }
-
-  // Surge-speed setpoint from the curvature ahead.
-  const double ahead = std::max(L1, mission_speed_ * params_.lookahead_time);
-  out_.lookahead_curvature = path_->max_abs_curvature(tp.s, tp.s + ahead);
-  out_.u_ref = corner_speed(params_, mission_speed_, out_.lookahead_curvature);
-  out_.lateral_offset_ref = 0.0;
-  return out_;
+  throw std::invalid_argument("guidance: unknown law");
 }
 
 }  // namespace usvsim

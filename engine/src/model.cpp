@@ -117,12 +117,16 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
   }
 
   // Guidance.
-  m->l1.period = spec.guidance.l1_period;
-  m->l1.damping = spec.guidance.l1_damping;
-  m->l1.min_l1 = spec.guidance.min_l1_distance;
-  m->l1.corner_lateral_accel = spec.guidance.corner_lateral_accel;
-  m->l1.min_speed_fraction = spec.guidance.min_speed_fraction;
-  if (spec.mission) m->l1.tracker.end_tolerance = spec.mission->arrival_tolerance;
+  m->guidance.law = spec.guidance.law;
+  m->guidance.period = spec.guidance.l1_period;
+  m->guidance.damping = spec.guidance.l1_damping;
+  m->guidance.min_l1 = spec.guidance.min_l1_distance;
+  m->guidance.corner_lateral_accel = spec.guidance.corner_lateral_accel;
+  m->guidance.min_speed_fraction = spec.guidance.min_speed_fraction;
+  m->guidance.crab_compensation = spec.guidance.crab;
+  m->guidance.crab_filter_time = spec.guidance.crab_filter_time;
+  m->guidance.heading_lead_time = spec.guidance.heading_lead_time;
+  if (spec.mission) m->guidance.tracker.end_tolerance = spec.mission->arrival_tolerance;
 
   // Start pose: explicit, else the path start, else the origin heading north.
   Pose2N start;

@@ -143,7 +143,8 @@ void read_initial(MapReader m, InitialSpec& s) {
 }
 
 void read_guidance(MapReader m, GuidanceSpec& g) {
-  g.law = m.choice("law", g.law, {"l1"});
+  const std::string law = m.choice("law", std::string(to_string(g.law)), {"l1", "pursuit"});
+  g.law = law == "pursuit" ? GuidanceLawKind::pursuit : GuidanceLawKind::l1;
   g.l1_period = m.number("l1_period", g.l1_period, Range::closed(1.0, 200.0, "s"));
   g.l1_damping = m.number("l1_damping", g.l1_damping, Range::closed(0.1, 2.0, "-"));
   g.min_l1_distance = m.number("min_l1_distance", g.min_l1_distance, Range::positive("m"));
@@ -151,6 +152,11 @@ void read_guidance(MapReader m, GuidanceSpec& g) {
       m.number("corner_lateral_accel", g.corner_lateral_accel, Range::positive("m/s^2"));
   g.min_speed_fraction =
       m.number("min_speed_fraction", g.min_speed_fraction, Range::closed(0.05, 1.0, "-"));
+  g.crab = m.boolean("crab", g.crab);
+  g.crab_filter_time =
+      m.number("crab_filter_time", g.crab_filter_time, Range::closed(0.0, 60.0, "s"));
+  g.heading_lead_time =
+      m.number("heading_lead_time", g.heading_lead_time, Range::closed(0.0, 10.0, "s"));
   m.finish();
 }
 

@@ -82,7 +82,7 @@ struct Simulation::Impl {
   hydro::CurrentModel current;
   hydro::WindModel wind;
   std::unique_ptr<PhysicsWorld> world;
-  std::unique_ptr<L1Guidance> guidance;
+  std::unique_ptr<GuidanceLaw> guidance;
   std::unique_ptr<PathTracker> truth_tracker;  // XTE of the TRUE position, for the metrics
   std::unique_ptr<ControllerPlugin> plugin;
   std::unique_ptr<Allocator> allocator;
@@ -147,11 +147,11 @@ struct Simulation::Impl {
     world = std::make_unique<PhysicsWorld>(model->vessel, env, quays, dt, pose);
 
     if (model->route) {
-      truth_tracker = std::make_unique<PathTracker>(model->route->path, model->l1.tracker);
+      truth_tracker = std::make_unique<PathTracker>(model->route->path, model->guidance.tracker);
       snap.has_path = true;
     }
     if (spec.controller) {
-      guidance = std::make_unique<L1Guidance>(model->route->path, model->mission_speed, model->l1);
+      guidance = make_guidance(model->route->path, model->mission_speed, model->guidance);
       plugin = ControllerPlugin::load(spec.controller->plugin, spec.controller->config_yaml);
       plugin->reset(hydro::stream_seed(spec.seed, "controller"));
       if (spec.allocation.mixer == "paper") {
@@ -212,6 +212,7 @@ struct Simulation::Impl {
     const double c = std::cos(meas.psi), s = std::sin(meas.psi);
     gi.v_N = c * meas.u - s * meas.v;
     gi.v_E = s * meas.u + c * meas.v;
+    gi.dt = tick == 0 ? 0.0 : spec.simulation.controller_period;  // s since the last update
     const GuidanceOutput& g = guidance->update(gi);
     in.step_index = static_cast<uint32_t>(tick / ctrl_every);
     in.t = t;

@@ -1,6 +1,6 @@
 # Shared base of the paper's four disturbance cases (reference/paper.tex, "Simulated
 # Experiment"): the V2500-like vessel on the Derde Haven route at the mission speed of
-# 1.4 m/s, controllers at 20 Hz on noisy GNSS/IMU measurements (sigma 0.01 m), the paper's
+# 1.4 m/s, L1 guidance with crab compensation, controllers at 20 Hz on noisy GNSS/IMU measurements (sigma 0.01 m), the paper's
 # control mixer and delay compensator. Each case file sets `base: base.yaml` and adds its
 # disturbances; the controller defaults to ADRC (controllers/adrc.yaml) and a suite
 # overlays controllers/pid.yaml for the baseline.
@@ -25,7 +25,10 @@ mission:
   speed: 1.4                # m/s, paper
   turning_radius: auto
 guidance:
-  law: l1
+  law: l1                   # Park, Deyst & How on the course over ground (guidance.hpp)
+  l1_period: 20             # s, PX4 default; L1 = damping * period * V / pi = 6.7 m at 1.4 m/s
+  l1_damping: 0.75
+  crab: true                # heading = course setpoint - drift angle: crabs in the current
 allocation:
   mixer: paper
   delay_compensation: true

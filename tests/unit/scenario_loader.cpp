@@ -193,6 +193,25 @@ TEST_F(ScenarioLoader, ControllerConfigNotAMap) {
       "config: [1, 2]\n",
       7, "controller.config", "map");
 }
+TEST_F(ScenarioLoader, UnknownGuidanceLaw) {
+  expect_error(valid("guidance:\n  law: los\n"), 8, "guidance.law", "l1 | pursuit");
+}
+TEST_F(ScenarioLoader, GuidanceKeysParse) {
+  const auto spec = usvsim::load_scenario(
+      write("g.yaml", valid("guidance:\n  law: pursuit\n  crab: false\n  l1_period: 15\n"
+                            "  crab_filter_time: 0.5\n  heading_lead_time: 0\n")));
+  EXPECT_EQ(spec.guidance.law, usvsim::GuidanceLawKind::pursuit);
+  EXPECT_FALSE(spec.guidance.crab);
+  EXPECT_DOUBLE_EQ(spec.guidance.l1_period, 15.0);
+  EXPECT_DOUBLE_EQ(spec.guidance.crab_filter_time, 0.5);
+  EXPECT_DOUBLE_EQ(spec.guidance.heading_lead_time, 0.0);
+  const auto dflt = usvsim::load_scenario(write("d.yaml", valid()));
+  EXPECT_EQ(dflt.guidance.law, usvsim::GuidanceLawKind::l1);  // documented defaults
+  EXPECT_TRUE(dflt.guidance.crab);
+}
+TEST_F(ScenarioLoader, GuidanceCrabNotABoolean) {
+  expect_error(valid("guidance:\n  crab: sometimes\n"), 8, "guidance.crab", "true or false");
+}
 TEST_F(ScenarioLoader, TauDWrongLength) {
   expect_error(valid("allocation:\n  tau_d: [0.5, 0.5]\n"), 8, "allocation.tau_d", "3 numbers");
 }

@@ -1,45 +1,94 @@
-// L1 path-following guidance (Park, Deyst & How 2004, "A New Nonlinear Guidance Logic for
-// Trajectory Tracking", AIAA GNC), in the period/damping parameterisation of the open
-// autopilots (PX4's fixed-wing L1 controller, parameters FW_L1_PERIOD / FW_L1_DAMPING, and
-// ArduPilot's AP_L1_Control, NAVL1_PERIOD / NAVL1_DAMPING). Gives the three setpoints of the
-// paper's controller (section "Controller Design"): a heading setpoint from the L1 law, a
-// surge-speed setpoint that is the mission speed reduced in corners, and a lateral-offset
-// setpoint of zero (the lateral controller receives the cross-track error).
+// Path-following guidance behind one interface, GuidanceLaw, with two laws (chosen by the
+// scenario key guidance.law, parsed into GuidanceLawKind):
 //
-// The law, per update (all angles in N: clockwise from north):
-//   V      = ground speed |v_N| (course over ground chi = atan2(v_E, v_N)),
-//   L1     = max(min_l1, damping * period * V / pi)                (the PX4 / ArduPilot rule),
-//   L1_eff = max(L1, |xte| / sin(max_intercept))                   (ArduPilot's 45 deg limit:
-//            far from the path the reference point moves ahead so that the vessel
-//            intercepts at no more than max_intercept instead of heading straight at it),
-//   reference point P_ref: the first point ahead of the closest point on the path (progress
-//            from PathTracker) at Euclidean distance L1_eff from the vessel (Park et al.,
-//            Fig. 1; beyond the path end the path is extended straight),
+//   l1       Park, Deyst & How's nonlinear guidance law (S. Park, J. Deyst, J. P. How, "A New
+//            Nonlinear Guidance Logic for Trajectory Tracking", AIAA GNC 2004; "Performance and
+//            Lyapunov Stability of a Nonlinear Path-Following Guidance Method", J. Guidance,
+//            Control and Dynamics 30(6), 2007): a lateral acceleration computed from the COURSE
+//            over ground (the velocity vector, not the heading), turned into a heading setpoint
+//            with explicit crab (drift-angle) handling.
+//   pursuit  The previous release's law, kept for comparison: the heading setpoint is the
+//            bearing to the L1 reference point (pure pursuit of the L1 point with the bow).
+//
+// Both give the three setpoints of the paper's controller (section "Controller Design"): a
+// heading setpoint, a surge-speed setpoint that is the mission speed reduced in corners, and a
+// lateral-offset setpoint of zero (the lateral controller receives the cross-track error).
+//
+// Common to both, per update (angles in N, clockwise from north):
+//   V      = ground speed |v_N|; course chi = atan2(v_E, v_N) when V >= min_course_speed,
+//            else chi = psi (the course of a vessel at rest is undefined),
+//   L1     = max(min_l1, damping * period * V / pi)   (the period/damping rule of PX4's ECL L1
+//            position controller, ecl_l1_pos_controller: L1_ratio = damping * period / pi,
+//            K_L1 = 4 damping^2; ArduPilot's AP_L1_Control uses the same, NAVL1_PERIOD /
+//            NAVL1_DAMPING),
+//   L1_eff = max(L1, |xte| / sin(max_intercept))      (ArduPilot's 45 deg intercept limit: far
+//            from the path the reference point moves ahead so that the vessel intercepts at
+//            no more than max_intercept instead of heading straight at the path),
+//   P_ref  = the first point ahead of the closest point on the path (progress from
+//            PathTracker) at Euclidean distance L1_eff from the vessel (Park et al., Fig. 1;
+//            beyond the path end the path is extended straight),
 //   eta    = angle from the course chi to the line of sight to P_ref (+ = P_ref to starboard),
-//   a_cmd  = K V^2 / L1_eff sin(eta), K = 4 damping^2           (lateral acceleration command,
-//            + to starboard; Park et al. eq. 1 has K = 2, i.e. damping = 1/sqrt(2)),
-//   psi_ref = bearing from the vessel to P_ref.
-// The heading setpoint is the bearing to the L1 point: the heading controller points the bow
-// at it, so the course-over-ground error (crab angle) that a beam current causes is NOT
-// removed by guidance; the lateral-offset controller (bow thruster) has to, which is the
-// behaviour the paper reports (a constant lateral offset in current when the bow thruster
-// saturates). With crab_compensation = true the measured crab angle beta = chi - psi (from
-// course over ground, only when V >= min_course_speed) is subtracted:
-// psi_ref = bearing - beta = psi + eta, so that the COURSE points at P_ref.
+//   beta_m = wrap(chi - psi), the measured drift (crab) angle: the direction of the velocity
+//            over ground in the body frame, atan2(v_B, u_B); beta = a first-order low-pass of
+//            beta_m (time constant crab_filter_time, updated only while V >= min_course_speed).
 //
-// Surge-speed setpoint: u_ref = clamp(sqrt(corner_lateral_accel / kappa_max),
-//                                     min_speed_fraction * U, U),
+// l1, per update of period dt:
+//   a_cmd  = K V^2 / L1_eff sin(eta) + (1 - K/2) V^2 kappa,  K = 4 damping^2
+//            The first term is Park's law (eq. 1 there has K = 2, i.e. damping = 1/sqrt(2)),
+//            linearised on a straight line d'' + K (V/L1) d' + K (V/L1)^2 d = 0: natural
+//            frequency 2 zeta V / L1 = 2 pi / period and damping ratio zeta = damping. The
+//            second is a curvature feed-forward (kappa: signed path curvature at the closest
+//            point, + right): Park et al. show that on a circle of radius R the vessel on the
+//            circle sees sin(eta) = L1 / (2R), so K = 2 gives exactly a = V^2 / R; for K != 2
+//            the circle would be followed at radius sqrt(R^2 + L1^2 (2/K - 1)) instead, and the
+//            feed-forward restores R. It is zero on straight legs and when damping = 1/sqrt 2.
+//   chi_d  = desired course, a state: chi_d += dt * (a_cmd / V) (the course rate the lateral
+//            acceleration asks for), kept within +-max_course_lead of the estimated course
+//            psi + beta (anti-windup when the vessel cannot turn as fast as asked); it starts at
+//            the measured course, and while V < min_course_speed it is the bearing to P_ref.
+//   psi_ref = chi_d - beta + heading_lead_time * a_cmd / V   (crab on)
+//           = chi_d        + heading_lead_time * a_cmd / V   (crab off)
+//            "heading = desired course - drift angle": in a cross current the vessel crabs,
+//            its bow turned into the current by beta so that its COURSE follows chi_d. The last
+//            term is a lead that cancels a first-order heading response of that time constant
+//            (a heading loop psi' = (psi_ref - psi) / tau with tau = heading_lead_time then
+//            turns the course at exactly a_cmd / V); 0 disables it.
+//   With crab off the integrator in chi_d still absorbs the drift in steady state (zero
+//   cross-track error), but only after a transient in which guidance, not the feed-forward,
+//   has to find the crab angle.
+//
+// pursuit:
+//   psi_ref = bearing to P_ref            (crab off: the previous release's behaviour; the bow
+//            points at P_ref, so the drift that a beam current causes is NOT removed by
+//            guidance and the lateral-offset controller (bow thruster) has to; with the
+//            kinematic vessel of the unit tests the steady offset is xte = -L1 Vc / U),
+//   psi_ref = bearing to P_ref - beta     (crab on: the course points at P_ref).
+//   a_cmd is still reported (the l1 formula) for comparison; pursuit does not use it.
+//
+// Surge-speed setpoint (both laws): u_ref = clamp(sqrt(corner_lateral_accel / kappa_max),
+//                                                 min_speed_fraction * U, U),
 // where kappa_max is the largest |curvature| of the path from the closest point to
 // max(L1, U * lookahead_time) ahead (a steady turn at u on a radius 1/kappa needs a lateral
 // acceleration u^2 kappa), U the mission speed. At the auto radius of path.hpp (R = U^2 /
 // 0.25 m/s^2 = 7.84 m at 1.4 m/s) and the default 0.15 m/s^2 this gives 1.08 m/s in corners.
+//
+// Free of Bullet: guidance reads a GuidanceInput (measured pose and velocity over ground).
 #pragma once
+
+#include <memory>
+#include <string_view>
 
 #include "usvsim/path.hpp"
 
 namespace usvsim {
 
-struct L1Params {
+enum class GuidanceLawKind { l1, pursuit };
+
+// "l1" / "pursuit": the scenario spelling.
+[[nodiscard]] std::string_view to_string(GuidanceLawKind law);
+
+struct GuidanceParams {
+  GuidanceLawKind law = GuidanceLawKind::l1;
   double period = 20.0;   // s, L1 period T (> 0): the time scale of the path convergence
   double damping = 0.75;  // -, L1 damping ratio zeta (> 0)
   double min_l1 = 3.0;    // m, floor of the L1 distance (> 0), binding at low ground speed
@@ -47,15 +96,19 @@ struct L1Params {
   double corner_lateral_accel = 0.15;  // m/s^2 (> 0), lateral acceleration allowed in corners
   double min_speed_fraction = 0.4;     // -, in (0, 1]: corner speed floor, fraction of U
   double lookahead_time = 5.0;     // s (>= 0), curvature look-ahead for the slow-down, at speed U
-  bool crab_compensation = false;  // false: psi_ref = bearing to P_ref (paper); true: - beta
-  double min_course_speed = 0.3;   // m/s, below this ground speed the course is taken = heading
-  TrackerParams tracker;           // closest-point search (path.hpp)
+  bool crab_compensation = true;   // true: psi_ref = course setpoint - beta (the vessel crabs)
+  double crab_filter_time = 2.0;   // s (>= 0), low-pass time constant of the drift estimate
+  double heading_lead_time = 1.0;  // s (>= 0), l1: lead for the heading loop's lag
+  double max_course_lead_deg = 45.0;  // deg, in (0, 180]: l1: |chi_d - (psi + beta)| bound
+  double min_course_speed = 0.3;      // m/s, below this ground speed the course is taken = psi
+  TrackerParams tracker;              // closest-point search (path.hpp)
 };
 
 // The L1 distance rule: max(min_l1, damping * period * ground_speed / pi), m.
-[[nodiscard]] double l1_distance(const L1Params& params, double ground_speed);
+[[nodiscard]] double l1_distance(const GuidanceParams& params, double ground_speed);
 // Corner speed rule: clamp(sqrt(a / |kappa|), fraction * U, U), m/s.
-[[nodiscard]] double corner_speed(const L1Params& params, double mission_speed, double kappa_abs);
+[[nodiscard]] double corner_speed(const GuidanceParams& params, double mission_speed,
+                                  double kappa_abs);
 
 // Measured (or true) vessel state that guidance reads.
 struct GuidanceInput {
@@ -64,6 +117,7 @@ struct GuidanceInput {
   double psi = 0.0;  // rad, heading
   double v_N = 0.0;  // m/s, north velocity over ground
   double v_E = 0.0;  // m/s, east velocity over ground
+  double dt = 0.0;   // s (>= 0), time since the previous update (0 on the first)
 };
 
 struct GuidanceOutput {
@@ -72,8 +126,10 @@ struct GuidanceOutput {
   double lateral_offset_ref = 0.0;   // m, lateral-offset setpoint (always 0)
   double l1_distance = 0.0;          // m, L1_eff used this update
   double eta = 0.0;                  // rad, course to line-of-sight angle (+ starboard)
-  double a_lat_cmd = 0.0;            // m/s^2, L1 lateral acceleration command (+ starboard)
+  double a_lat_cmd = 0.0;            // m/s^2, l1 lateral acceleration command (+ starboard)
   double course = 0.0;               // rad, course over ground used (= psi when slow)
+  double course_ref = 0.0;           // rad, l1: desired course chi_d; pursuit: the bearing
+  double drift = 0.0;                // rad, filtered drift angle beta (course - heading)
   double ground_speed = 0.0;         // m/s
   Vec2N ref_point;                   // the L1 reference point
   double ref_s = 0.0;                // m, its arc length on the (extended) path
@@ -81,26 +137,28 @@ struct GuidanceOutput {
   TrackPoint track;                  // xte, along-track s, path heading, curvature, finished
 };
 
-// One per run: holds the PathTracker. The path must outlive it. update() allocates nothing.
-class L1Guidance {
+// A guidance law: one per run, holding its PathTracker; the path must outlive it.
+// update() allocates nothing.
+class GuidanceLaw {
  public:
-  // Throws std::invalid_argument naming the parameter when a value is out of range.
-  L1Guidance(const Path& path, double mission_speed, L1Params params = {});
-  L1Guidance(Path&&, double, L1Params = {}) = delete;  // the path must outlive guidance
-  void reset();
-  const GuidanceOutput& update(const GuidanceInput& in);
-  [[nodiscard]] const GuidanceOutput& last() const { return out_; }
-  [[nodiscard]] const PathTracker& tracker() const { return tracker_; }
-  [[nodiscard]] const L1Params& params() const { return params_; }
-  [[nodiscard]] double mission_speed() const { return mission_speed_; }
+  virtual ~GuidanceLaw() = default;
+  GuidanceLaw() = default;
+  GuidanceLaw(const GuidanceLaw&) = delete;
+  GuidanceLaw& operator=(const GuidanceLaw&) = delete;
 
- private:
-  const Path* path_;
-  double mission_speed_;
-  L1Params params_;
-  double sin_max_intercept_;
-  PathTracker tracker_;
-  GuidanceOutput out_;
+  [[nodiscard]] virtual GuidanceLawKind kind() const = 0;
+  virtual void reset() = 0;
+  virtual const GuidanceOutput& update(const GuidanceInput& in) = 0;
+  [[nodiscard]] virtual const GuidanceOutput& last() const = 0;
+  [[nodiscard]] virtual const PathTracker& tracker() const = 0;
+  [[nodiscard]] virtual const GuidanceParams& params() const = 0;
+  [[nodiscard]] virtual double mission_speed() const = 0;
 };
+
+// The law named by params.law. Throws std::invalid_argument naming the parameter when a value
+// is out of range.
+[[nodiscard]] std::unique_ptr<GuidanceLaw> make_guidance(const Path& path, double mission_speed,
+                                                         const GuidanceParams& params);
+std::unique_ptr<GuidanceLaw> make_guidance(Path&&, double, const GuidanceParams&) = delete;
 
 }  // namespace usvsim

@@ -29,7 +29,7 @@ struct Model {
   hydro::WindSpec wind;
   std::optional<HarbourMap> map;
   std::optional<RoutePath> route;  // the smoothed path (closed loop, or a route given open loop)
-  L1Params l1;
+  GuidanceParams guidance;
   double mission_speed = 0.0;  // m/s
   MixerParams mixer;
   DelayCompensatorParams delay;

@@ -112,7 +112,7 @@ class Path {
 // radius derived from the mission speed", smaller in simulation than in real operations;
 // at the paper's 1.4 m/s this rule gives R = 7.84 m (about 3 vessel lengths).
 // Guidance slows the vessel in corners with a smaller lateral acceleration (see
-// guidance.hpp, L1Params::corner_lateral_accel), so it does not ride the turn at its limit.
+// guidance.hpp, GuidanceParams::corner_lateral_accel), so it does not ride the turn at its limit.
 inline constexpr double kAutoTurnLateralAccel = 0.25;  // m/s^2
 inline constexpr double kMinAutoTurningRadius = 3.0;   // m, about one vessel length + margin
 [[nodiscard]] double auto_turning_radius(double mission_speed,

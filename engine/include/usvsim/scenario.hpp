@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "usvsim/guidance.hpp"
 #include "usvsim/yaml_reader.hpp"
 
 namespace usvsim {
@@ -93,12 +94,15 @@ struct InitialSpec {
 };
 
 struct GuidanceSpec {
-  std::string law = "l1";        // l1
+  GuidanceLawKind law = GuidanceLawKind::l1;  // l1 | pursuit (guidance.hpp)
   double l1_period = 20.0;       // s, L1 period (Park, Deyst & How 2004; PX4 parameterisation)
   double l1_damping = 0.75;      // -, L1 damping ratio
   double min_l1_distance = 3.0;  // m
   double corner_lateral_accel = 0.15;  // m/s^2, max lateral acceleration for corner slow-down
   double min_speed_fraction = 0.4;     // -, corner speed floor as a fraction of mission speed
+  bool crab = true;                    // heading = course setpoint - drift angle
+  double crab_filter_time = 2.0;       // s, low-pass time constant of the drift angle
+  double heading_lead_time = 1.0;      // s, l1: lead for the heading loop's lag (0 = off)
 };
 
 struct ControllerSpec {
