@@ -1,9 +1,9 @@
 # Shared base of the paper's four disturbance cases (reference/paper.tex, "Simulated
 # Experiment"): the V2500-like vessel on the Derde Haven route at the mission speed of
-# 1.4 m/s, L1 guidance with crab compensation, controllers at 20 Hz on noisy GNSS/IMU measurements (sigma 0.01 m), the paper's
-# control mixer and delay compensator. Each case file sets `base: base.yaml` and adds its
-# disturbances; the controller defaults to ADRC (controllers/adrc.yaml) and a suite
-# overlays controllers/pid.yaml for the baseline.
+# 1.4 m/s, L1 guidance with crab compensation, controllers at 20 Hz on noisy GNSS/IMU
+# measurements (sigma 0.01 m), the paper's control mixer and delay compensator. Each case
+# file sets `base: base.yaml` and adds its disturbances; the controller defaults to ADRC
+# (controllers/adrc.yaml) and a suite overlays controllers/pid.yaml for the baseline.
 base: controllers/adrc.yaml
 name: paper-base
 description: ADRC vs PID trajectory tracking in the Derde Haven (paper reproduction)
