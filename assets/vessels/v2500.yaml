@@ -94,7 +94,23 @@ hull:
 # yaw arm of the pair is therefore y cos(a) - |x - x_G| sin(a) = 0.295 - 0.163 = 0.13 m, not the
 # mixer's y_ST cos(a) (the paper neglects the sin(a) terms).
 # Settling times 2 s (stern) and 1 s (bow) from the paper -> tau = T_s / 4.
-# Efficiency eta is an overall (propeller x motor x controller) figure, assumed.
+# Power (thruster.hpp): momentum theory with the advance speed, P = T (V_a + v_i) / eta. Both the
+# disc diameter and eta are ASSUMED (no thruster data of the real vessel are public); checked
+# for plausibility:
+#   - diameter 0.12 m (stern): disc loading at the 100 N rating T / A = 8.8 kPa, static induced
+#     velocity sqrt(T / (2 rho A)) = 2.1 m/s, of the order of the 3 m/s top speed, as usual for
+#     small electric pod/outboard thrusters of that rating (propellers of 0.1-0.15 m).
+#   - eta 0.35 divides the IDEAL actuator-disc power, so it is the product of the propeller's
+#     figure of merit against an ideal disc (about 0.5-0.7 for small open propellers: blade
+#     friction, swirl, tip and hub losses at Reynolds numbers near 1e5) and motor x controller
+#     (0.7-0.85): 0.35-0.6. 0.35 is the low (conservative) end, kept so that the battery
+#     figures do not flatter the vessel. Static, at 100 N: 208 W ideal, 593 W electrical;
+#     with 22 N per thruster at V_a = 1.4 m/s: 119 W each (61 W static, the bollard figure;
+#     at 1.4 m/s the toe-in and the wake make V_a = 1.34 m/s: 116 W).
+#   - wake fraction w = 0.03 (stern): Taylor's twin-screw estimate w = 0.55 C_B - 0.20 with
+#     C_B = 0.42 (displaced volume / (L_WL B_WL T)) (e.g. Harvald 1983, "Resistance and
+#     Propulsion of Ships"); pods below a transom see little hull wake. Bow: 0 (its
+#     advance speed is the sway velocity through the tunnel axis; no hull wake in that sense).
 thrusters:
   - name: stern_left
     position: [-1.1, -0.30, 0.15]   # m; prop shaft 15 cm below the design waterline
@@ -103,8 +119,9 @@ thrusters:
     min_thrust: -60.0                # N, DESIGN.md (reverse)
     tau: 0.5                         # s, settling time 2 s
     deadband: 0.0                    # N
-    diameter: 0.12                   # m, assumed
-    efficiency: 0.35                 # assumed
+    diameter: 0.12                   # m, assumed (see above)
+    efficiency: 0.35                 # overall, assumed (see above)
+    wake_fraction: 0.03              # Taylor, twin screw (see above)
   - name: stern_right
     position: [-1.1, 0.30, 0.15]
     direction: [0.984808, -0.173648, 0.0]
@@ -114,6 +131,7 @@ thrusters:
     deadband: 0.0
     diameter: 0.12
     efficiency: 0.35
+    wake_fraction: 0.03
   # Bow tunnel thruster, +thrust pushes the bow to starboard. Deliberately weak (DESIGN.md):
   # a 0.5 m/s beam current needs about 0.5 rho Cd A_lat U^2 = 0.5 * 1025 * 0.65 * 0.47 * 0.25
   # = 39 N of side force, more than its 25 N.
@@ -126,6 +144,7 @@ thrusters:
     deadband: 0.0
     diameter: 0.07                   # m, tunnel, assumed
     efficiency: 0.3                  # assumed (tunnel losses)
+    wake_fraction: 0.0
 
 electrical:
   bus_voltage: 24.0     # V, assumed

@@ -59,6 +59,7 @@ struct PhysicsWorld::Impl {
   double dt;
   double t = 0.0;
   double mass;
+  double draft;  // m, at equilibrium
   Eigen::Vector3d r_cg;
   hydro::HullDiagnostics diag;
   hydro::Wrench applied;
@@ -82,6 +83,7 @@ struct PhysicsWorld::Impl {
         windage(v.windage),
         dt(step),
         mass(v.mass),
+        draft(v.hydrostatics.draft),
         r_cg(v.r_cg_B) {}
 
   static void pre_tick(btDynamicsWorld* w, btScalar step) {
@@ -252,6 +254,14 @@ void PhysicsWorld::set_thruster_commands(std::span<const double> c) {
 
 void PhysicsWorld::step() {
   Impl& m = *impl_;
+  {
+    // Advance speed of each thruster (thruster.hpp): the CG's velocity through the current
+    // (taken at half the draft, as the hull model takes it); wave orbital velocity left out.
+    const hydro::BodyState s = m.state();
+    const Eigen::Vector3d cur_N =
+        m.env.current ? m.env.current->velocity_N(0.5 * m.draft) : Eigen::Vector3d::Zero();
+    m.thrusters.set_inflow(m.r_cg, s.v_NC_B - s.q_NB.conjugate() * cur_N, s.w_NB_B);
+  }
   m.thrusters.step(m.dt);
   m.world.stepSimulation(m.dt, 0);
   m.t += m.dt;

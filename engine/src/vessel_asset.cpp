@@ -295,6 +295,13 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
         p.diameter = t.required_number("diameter", Range::positive("m"));
         p.efficiency = t.required_number(
             "efficiency", Range{.lo = 0.0, .hi = 1.0, .lo_inclusive = false, .unit = ""});
+        p.wake_fraction = t.number("wake_fraction", 0.0,
+                                   Range{.lo = 0.0, .hi = 1.0, .hi_inclusive = false, .unit = ""});
+        if (t.choice("lag", "thrust", {"thrust", "shaft_speed"}) == "shaft_speed") {
+          p.lag = hydro::ThrusterParams::Lag::shaft_speed;
+          p.k_forward = t.required_number("k_forward", Range::positive("N s^2/rad^2"));
+          p.k_reverse = t.required_number("k_reverse", Range::positive("N s^2/rad^2"));
+        }
         thruster_marks.push_back(t.mark_of("position"));
         t.finish();
         v.thrusters.push_back(p);

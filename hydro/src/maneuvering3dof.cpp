@@ -114,6 +114,12 @@ Eigen::Vector3d ManeuveringModel3Dof::thrust_tau() const {
 }
 
 void ManeuveringModel3Dof::step(double dt) {
+  // Advance speeds for the thruster power: the CG's velocity through the current.
+  const double c = std::cos(s_.psi), sn = std::sin(s_.psi);
+  const double ucb = c * current_N_.x() + sn * current_N_.y();
+  const double vcb = -sn * current_N_.x() + c * current_N_.y();
+  thrusters_.set_inflow(r_cg_, Eigen::Vector3d(s_.u - ucb, s_.v - vcb, 0.0),
+                        Eigen::Vector3d(0.0, 0.0, s_.r));
   thrusters_.step(dt);
   step_with_tau(dt, thrust_tau());
 }

@@ -33,6 +33,13 @@ ThrusterBank::ThrusterBank(std::vector<ThrusterParams> thrusters,
     check(t.deadband >= 0.0 && std::isfinite(t.deadband), t, "deadband must be >= 0");
     check(t.diameter > 0.0 && std::isfinite(t.diameter), t, "diameter must be > 0");
     check(t.efficiency > 0.0 && t.efficiency <= 1.0, t, "efficiency must be in (0, 1]");
+    check(t.wake_fraction >= 0.0 && t.wake_fraction < 1.0, t, "wake_fraction must be in [0, 1)");
+    if (t.lag == ThrusterParams::Lag::shaft_speed) {
+      check(t.k_forward > 0.0 && std::isfinite(t.k_forward), t,
+            "k_forward must be > 0 for a shaft-speed lag");
+      check(t.k_reverse > 0.0 && std::isfinite(t.k_reverse), t,
+            "k_reverse must be > 0 for a shaft-speed lag");
+    }
     check(t.position_B.allFinite(), t, "position must be finite");
     check(std::abs(t.direction_B.norm() - 1.0) < 1e-6, t, "direction must be a unit vector");
   }
@@ -40,13 +47,20 @@ ThrusterBank::ThrusterBank(std::vector<ThrusterParams> thrusters,
   cmd_.assign(n, 0.0);
   lim_.assign(n, 0.0);
   thrust_.assign(n, 0.0);
+  n_.assign(n, 0.0);
+  va_.assign(n, 0.0);
   power_.assign(n, 0.0);
   current_.assign(n, 0.0);
   sat_.assign(n, 0);
-  power_coef_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double area = kPi * p_[i].diameter * p_[i].diameter / 4.0;
-    power_coef_[i] = 1.0 / (p_[i].efficiency * std::sqrt(2.0 * rho_ * area));
+  area_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) area_[i] = kPi * p_[i].diameter * p_[i].diameter / 4.0;
+}
+
+void ThrusterBank::set_inflow(const Eigen::Vector3d& r_B, const Eigen::Vector3d& v_r_B,
+                              const Eigen::Vector3d& w_B) {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const Eigen::Vector3d v_i = v_r_B + w_B.cross(p_[i].position_B - r_B);
+    va_[i] = (1.0 - p_[i].wake_fraction) * p_[i].direction_B.dot(v_i);
   }
 }
 
@@ -75,9 +89,15 @@ void ThrusterBank::step(double dt) {
     sat_[i] = clamped != c ? 1 : 0;
     lim_[i] = clamped;
     const double a = std::exp(-dt / t.tau);
-    thrust_[i] = clamped + (thrust_[i] - clamped) * a;
-    const double T = std::abs(thrust_[i]);
-    power_[i] = power_coef_[i] * T * std::sqrt(T);
+    if (t.lag == ThrusterParams::Lag::shaft_speed) {
+      const double nc =
+          clamped >= 0.0 ? std::sqrt(clamped / t.k_forward) : -std::sqrt(-clamped / t.k_reverse);
+      n_[i] = nc + (n_[i] - nc) * a;
+      thrust_[i] = n_[i] >= 0.0 ? t.k_forward * n_[i] * n_[i] : -t.k_reverse * n_[i] * n_[i];
+    } else {
+      thrust_[i] = clamped + (thrust_[i] - clamped) * a;
+    }
+    power_[i] = power_for_thrust(i, thrust_[i], va_[i]);
     current_[i] = power_[i] / el_.bus_voltage;
     total_I += current_[i];
     total_P += power_[i];
@@ -89,6 +109,8 @@ void ThrusterBank::step(double dt) {
 void ThrusterBank::reset() {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     thrust_[i] = 0.0;
+    n_[i] = 0.0;
+    va_[i] = 0.0;
     power_[i] = 0.0;
     current_[i] = 0.0;
     lim_[i] = 0.0;
@@ -104,9 +126,15 @@ double ThrusterBank::total_current() const {
   return s;
 }
 
-double ThrusterBank::power_for_thrust(std::size_t i, double thrust_N) const {
+double ThrusterBank::power_for_thrust(std::size_t i, double thrust_N, double advance_speed) const {
   const double T = std::abs(thrust_N);
-  return power_coef_[i] * T * std::sqrt(T);
+  if (T == 0.0) return 0.0;
+  // Inflow along the direction the disc drives the water from (see thruster.hpp, step 4);
+  // against the thrust (V < 0) the static value is taken.
+  const double V = std::max(0.0, thrust_N >= 0.0 ? advance_speed : -advance_speed);
+  const double k = 2.0 * T / (rho_ * area_[i]);  // (2 v_i0)^2, v_i0 the static induced speed
+  const double vi = 0.5 * k / (V + std::sqrt(V * V + k));  // = (-V + sqrt(V^2 + k)) / 2
+  return T * (V + vi) / p_[i].efficiency;
 }
 
 Wrench ThrusterBank::wrench_about(const Eigen::Vector3d& r_B) const {

@@ -1,5 +1,6 @@
-// Thrusters: exact first-order lag (63 % at tau), limits, deadband, force and moment about the
-// CG, and the battery integral against a hand computation.
+// Thrusters: exact first-order lag (63 % at tau) on thrust or on shaft speed, limits, deadband,
+// force and moment about the CG, the battery integral against a hand computation, and the
+// momentum-theory power with an advance speed against its closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -141,6 +142,117 @@ TEST(Thruster, EnergyIntegralByHand) {
   EXPECT_NEAR(lag.battery_Ah(), sum, 1e-12);
 }
 
+// Closed form of momentum theory written out independently of the implementation:
+// v_i = (-V + sqrt(V^2 + 2 T / (rho A))) / 2, P = T (V + v_i) / eta.
+double momentum_power(double T, double V, double D, double eta, double rho = 1025.0) {
+  const double A = kPi * D * D / 4.0;
+  const double vi = 0.5 * (-V + std::sqrt(V * V + 2.0 * T / (rho * A)));
+  return T * (V + vi) / eta;
+}
+
+TEST(Thruster, PowerStaticEqualsBollardFormula) {
+  ThrusterBank b({stern(-0.3)}, ElectricalParams{});
+  const double A = kPi * 0.12 * 0.12 / 4.0;
+  for (double T : {1.0, 22.0, 64.0, 100.0}) {
+    const double bollard = std::pow(T, 1.5) / (0.35 * std::sqrt(2.0 * 1025.0 * A));
+    EXPECT_NEAR(b.power_for_thrust(0, T, 0.0), bollard, 1e-12 * bollard) << T;
+    EXPECT_NEAR(b.power_for_thrust(0, -T, 0.0), bollard, 1e-12 * bollard) << T;
+  }
+  EXPECT_EQ(b.power_for_thrust(0, 0.0, 1.4), 0.0);
+}
+
+TEST(Thruster, PowerWithAdvanceSpeedMatchesMomentumTheory) {
+  ThrusterBank b({stern(-0.3)}, ElectricalParams{});
+  const double A = kPi * 0.12 * 0.12 / 4.0;
+  for (double V : {0.1, 0.5, 1.4, 3.0}) {
+    for (double T : {5.0, 22.0, 100.0}) {
+      const double P = b.power_for_thrust(0, T, V);
+      EXPECT_NEAR(P, momentum_power(T, V, 0.12, 0.35), 1e-9 * P) << T << " " << V;
+      // Momentum balance of the disc: T = 2 rho A (V + v_i) v_i with v_i = eta P / T - V.
+      const double vi = 0.35 * P / T - V;
+      EXPECT_NEAR(2.0 * 1025.0 * A * (V + vi) * vi, T, 1e-9 * T);
+    }
+  }
+  // The example: 22 N at 1.4 m/s needs about twice the bollard power
+  // (v_i = 0.4996 m/s: P = 22 (1.4 + 0.4996) / 0.35 = 119.4 W against 61.2 W static).
+  const double P14 = b.power_for_thrust(0, 22.0, 1.4);
+  EXPECT_NEAR(P14, 119.40, 0.01);
+  EXPECT_NEAR(P14 / b.power_for_thrust(0, 22.0, 0.0), 1.951, 0.001);
+}
+
+TEST(Thruster, PowerAgainstTheInflowTakesTheStaticValue) {
+  ThrusterBank b({stern(-0.3)}, ElectricalParams{});
+  const double P0 = b.power_for_thrust(0, 22.0, 0.0);
+  // Reverse thrust while going ahead (braking) and forward thrust while going astern: V < 0.
+  EXPECT_NEAR(b.power_for_thrust(0, -22.0, 1.4), P0, 1e-12 * P0);
+  EXPECT_NEAR(b.power_for_thrust(0, 22.0, -0.8), P0, 1e-12 * P0);
+  // Reverse thrust while going astern: the disc drives water along its inflow again.
+  EXPECT_NEAR(b.power_for_thrust(0, -22.0, -1.0), momentum_power(22.0, 1.0, 0.12, 0.35), 1e-9);
+}
+
+TEST(Thruster, AdvanceSpeedFromHullMotionAndWake) {
+  ThrusterParams l = stern(-0.3);
+  l.wake_fraction = 0.1;
+  ThrusterParams bow;
+  bow.name = "bow";
+  bow.position_B = Eigen::Vector3d(0.95, 0.0, 0.08);
+  bow.direction_B = Eigen::Vector3d::UnitY();
+  bow.max_thrust = 25.0;
+  bow.min_thrust = -25.0;
+  bow.tau = 0.25;
+  bow.diameter = 0.07;
+  bow.efficiency = 0.3;
+  ThrusterBank b({l, bow}, ElectricalParams{24.0, 0.0});
+  const Eigen::Vector3d cg(-0.1659, 0.0, -0.05);
+  const double u = 1.4, v = 0.2, r = 0.1;
+  b.set_inflow(cg, Eigen::Vector3d(u, v, 0.0), Eigen::Vector3d(0.0, 0.0, r));
+  // Velocity of each thruster point: (u - r (y - y_g), v + r (x - x_g)).
+  const Eigen::Vector3d& d = l.direction_B;
+  const double ul = u - r * (-0.3), vl = v + r * (-1.1 + 0.1659);
+  EXPECT_NEAR(b.advance_speed(0), 0.9 * (d.x() * ul + d.y() * vl), 1e-12);
+  EXPECT_NEAR(b.advance_speed(1), v + r * (0.95 + 0.1659), 1e-12);
+  const std::vector<double> c{22.0, 10.0};
+  b.set_commands(c);
+  b.step(0.01);
+  EXPECT_NEAR(b.power(0), momentum_power(b.thrust(0), b.advance_speed(0), 0.12, 0.35), 1e-9);
+  EXPECT_NEAR(b.power(1), momentum_power(b.thrust(1), b.advance_speed(1), 0.07, 0.3), 1e-9);
+  EXPECT_NEAR(b.current(0), b.power(0) / 24.0, 1e-12);
+  b.reset();
+  EXPECT_EQ(b.advance_speed(0), 0.0);
+}
+
+TEST(Thruster, ShaftSpeedLag) {
+  // Fossen's otter.py propeller: T = k n|n|, T_n dn/dt = n_c - n.
+  ThrusterParams t = stern(-0.3);
+  t.lag = ThrusterParams::Lag::shaft_speed;
+  t.tau = 0.1;
+  t.k_forward = 0.01108;
+  t.k_reverse = 0.006445;
+  ThrusterBank b({t}, ElectricalParams{});
+  std::vector<double> c{50.0};
+  b.set_commands(c);
+  const double nc = std::sqrt(50.0 / 0.01108);
+  for (int k = 1; k <= 50; ++k) {
+    b.step(0.01);
+    const double n = nc * (1.0 - std::exp(-k * 0.01 / 0.1));
+    EXPECT_NEAR(b.shaft_speed(0), n, 1e-9 * nc);
+    EXPECT_NEAR(b.thrust(0), 0.01108 * n * n, 1e-9 * 50.0);
+  }
+  // Thrust at t = tau is (1 - 1/e)^2 = 40 % of the command, not 63 %.
+  ThrusterBank b2({t}, ElectricalParams{});
+  b2.set_commands(c);
+  for (int k = 0; k < 10; ++k) b2.step(0.01);
+  EXPECT_NEAR(b2.thrust(0) / 50.0, std::pow(1.0 - std::exp(-1.0), 2), 1e-9);
+  // Reverse: through zero shaft speed to n = -sqrt(|c| / k_reverse).
+  c[0] = -40.0;
+  b.set_commands(c);
+  for (int k = 0; k < 300; ++k) b.step(0.01);
+  EXPECT_NEAR(b.shaft_speed(0), -std::sqrt(40.0 / 0.006445), 1e-6);
+  EXPECT_NEAR(b.thrust(0), -40.0, 1e-6);
+  t.k_reverse = 0.0;
+  EXPECT_THROW(ThrusterBank({t}, ElectricalParams{}), std::invalid_argument);
+}
+
 TEST(Thruster, RejectsBadParameters) {
   ThrusterParams t = stern(-0.3);
   t.min_thrust = 5.0;
@@ -152,6 +264,9 @@ TEST(Thruster, RejectsBadParameters) {
   t.direction_B = Eigen::Vector3d(1, 1, 0);
   EXPECT_THROW(ThrusterBank({t}, ElectricalParams{}), std::invalid_argument);
   EXPECT_THROW(ThrusterBank({stern(0.3)}, ElectricalParams{0.0, 0.0}), std::invalid_argument);
+  t = stern(-0.3);
+  t.wake_fraction = 1.0;
+  EXPECT_THROW(ThrusterBank({t}, ElectricalParams{}), std::invalid_argument);
 }
 
 }  // namespace

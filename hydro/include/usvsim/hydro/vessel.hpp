@@ -64,10 +64,17 @@ struct ThrusterParams {
   Eigen::Vector3d direction_B = Eigen::Vector3d::UnitX();  // unit: force of a positive thrust
   double max_thrust = 0.0;                                 // N, > 0, forward limit
   double min_thrust = 0.0;                                 // N, <= 0, reverse limit
-  double tau = 0.5;         // s, > 0, first-order lag time constant (settling ~ 4 tau)
-  double deadband = 0.0;    // N, >= 0: |command| < deadband gives no thrust
-  double diameter = 0.1;    // m, > 0, propeller disc diameter (momentum-theory power)
-  double efficiency = 0.5;  // (0, 1], eta in P = |T|^1.5 / (eta sqrt(2 rho A_disc))
+  double tau = 0.5;            // s, > 0, first-order lag time constant (settling ~ 4 tau)
+  double deadband = 0.0;       // N, >= 0: |command| < deadband gives no thrust
+  double diameter = 0.1;       // m, > 0, propeller disc diameter (momentum-theory power)
+  double efficiency = 0.5;     // (0, 1], eta in P = T (V_a + v_i) / eta (thruster.hpp)
+  double wake_fraction = 0.0;  // [0, 1), w: advance speed V_a = (1 - w) u_axial (thruster.hpp)
+  // Which state the first-order lag acts on: the thrust itself, or the propeller shaft speed n
+  // with T = k_forward n^2 (n >= 0) or -k_reverse n^2 (n < 0), as Fossen's otter.py.
+  enum class Lag { thrust, shaft_speed };
+  Lag lag = Lag::thrust;
+  double k_forward = 0.0;  // N s^2/rad^2, > 0 when lag = shaft_speed
+  double k_reverse = 0.0;  // N s^2/rad^2, > 0 when lag = shaft_speed
 };
 
 struct ElectricalParams {
