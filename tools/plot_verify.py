@@ -41,7 +41,8 @@ def main():
         ax.set_xlabel("east y [m]")
         ax.set_ylabel("north x [m]")
         ax.set_title(f"{label}: RMS error {v['position_rms_error_m']:.2f} m over "
-                     f"{v['distance_travelled_m']:.0f} m")
+                     f"{v['distance_travelled_m']:.0f} m, heading {v['heading_rms_error_deg']:.1f}°",
+                     fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     if title:

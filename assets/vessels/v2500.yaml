@@ -165,9 +165,15 @@ windage:
 #   M: m11 = m + A11, m22 = m + A22, m33 = Izz + A66 with the strip added masses above.
 #   surge: X_u, X_uu least squares of the hull's resistance curve (ITTC-57 + form factor + C_R)
 #          over 0.25-3 m/s, relative errors weighted (max 2.6 %).
-#   sway/yaw: cross-flow strips with the hull's Cd and a linear draft profile with the same
-#          lateral area (pure sway) and the same sum h |x - x_G|^3 dx (pure yaw) as the
-#          sections' projected drafts;
+#   sway/yaw: cross-flow strips with the hull's Cd on the hull's own sections, each with its
+#          projected draft at the floating equilibrium (from_hull: the 6-DOF hull's cross-flow
+#          integrand at rest). An earlier linear draft profile (0.2666 m aft to 0.1087 m fore,
+#          fitted to the lateral area and to sum h |x - x_G|^3 dx) matched pure sway and pure
+#          yaw but not their coupling (pure yaw at 0.47 rad/s: Y = -1.36 N against the hull's
+#          -4.38 N; pure sway at 0.2 m/s: N = +0.06 N m against -0.59 N m), and the V2500's spin
+#          drifted 13.8 deg RMS in heading from the 6-DOF run; now the planar hull forces agree
+#          at any (u, v, r) at rest trim and the spin is 6.1 deg RMS: what remains is the 6-DOF
+#          hull's 0.7 deg heel in the spin (about 1 % more yaw damping), which 3 DOF cannot have;
 #          lift terms |u| (Y_uv v + Y_ur r, N_uv v + N_ur r) from the transom's 2-D sway added
 #          mass a22 = 54.42 kg/m at x_TE - x_G = -1.0841 m and the skeg (0.5 rho A C_La =
 #          23.17 kg/m at x - x_G = -0.7841 m): Y_uv = -(a22 + k_s), Y_ur = N_uv =
@@ -184,8 +190,7 @@ reference_model:
   N_uv: 77.1651
   N_ur: -78.2064
   munk_moment: true
-  cross_flow: {cd: 0.65, x_aft: -1.25, x_fore: 1.25, draft_aft: 0.2666, draft_fore: 0.1087,
-               strips: 32}
+  cross_flow: {cd: 0.65, from_hull: true}
 
 # Mixer geometry (paper eq. "control mixer") is derived from the thrusters when not given:
 # alpha = 10 deg, y_ST = 0.30 m, x_BT = 0.95 - (-0.1659) = 1.116 m.

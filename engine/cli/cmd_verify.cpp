@@ -1,5 +1,6 @@
 // usvsim verify SCENARIO [--out DIR]: the same thrust program through the 6-DOF simulation
-// and the 3-DOF reference model; verify.json with the errors and `passed`.
+// and the 3-DOF reference model; verify.json with the errors and `passed` (position RMS error
+// <= 10 % of the distance travelled and heading RMS error <= 10 deg); exit status 1 if not.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -31,13 +32,17 @@ usvsim::cli::CommandRegistrar reg{
             return 1;
           }
           std::printf(
-              "%s (%s): position RMS error %.3f m over %.1f m travelled (%.1f%%, limit 10%%), max "
-              "%.3f m, "
-              "heading RMS %.2f deg: passed: %s\n  %s/verify.json\n",
+              "%s (%s): position RMS error %.3f m over %.1f m travelled (%.1f%%, limit %.0f%%), "
+              "max %.3f m; heading RMS %.2f deg (limit %.0f deg): passed: %s\n  %s/verify.json\n",
               scenario->c_str(), v.vessel.c_str(), v.position_rms_error_m, v.distance_travelled_m,
               v.distance_travelled_m > 0 ? 100.0 * v.position_rms_error_m / v.distance_travelled_m
                                          : 0.0,
-              v.max_position_error_m, v.heading_rms_error_deg, v.passed ? "true" : "false",
+              100.0 * v.tolerance_fraction, v.max_position_error_m, v.heading_rms_error_deg,
+              v.heading_tolerance_deg,
+              v.passed             ? "true"
+              : !v.position_passed ? "false (position)"
+              : !v.heading_passed  ? "false (heading)"
+                                   : "false",
               out->c_str());
           return v.passed ? 0 : 1;
         } catch (const usvsim::ConfigError& e) {

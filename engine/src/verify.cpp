@@ -83,7 +83,10 @@ VerifyResult verify(std::shared_ptr<const Model> model, const std::filesystem::p
   v.yaw_rate_rms_error = n ? std::sqrt(sum_r2 / static_cast<double>(n)) : 0.0;
   v.distance_travelled_m = dist;
   v.tolerance_fraction = 0.10;
-  v.passed = !run.failed && dist > 0.0 && v.position_rms_error_m <= v.tolerance_fraction * dist;
+  v.heading_tolerance_deg = 10.0;
+  v.position_passed = dist > 0.0 && v.position_rms_error_m <= v.tolerance_fraction * dist;
+  v.heading_passed = v.heading_rms_error_deg <= v.heading_tolerance_deg;
+  v.passed = !run.failed && v.position_passed && v.heading_passed;
   nlohmann::ordered_json j;
   j["scenario"] = v.scenario;
   j["vessel"] = v.vessel;
@@ -93,6 +96,9 @@ VerifyResult verify(std::shared_ptr<const Model> model, const std::filesystem::p
   j["yaw_rate_rms_error"] = v.yaw_rate_rms_error;
   j["distance_travelled_m"] = v.distance_travelled_m;
   j["tolerance"] = "position_rms_error_m <= 0.10 * distance_travelled_m";
+  j["heading_tolerance"] = "heading_rms_error_deg <= 10";
+  j["position_passed"] = v.position_passed;
+  j["heading_passed"] = v.heading_passed;
   j["passed"] = v.passed;
   if (v.run_failed) j["failure_reason"] = v.failure_reason;
   std::ofstream(out_dir / "verify.json") << j.dump(2) << '\n';

@@ -360,12 +360,15 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
     if (r.has("cross_flow")) {
       MapReader c = r.map("cross_flow");
       m.cf_cd = c.required_number("cd", Range::closed(0.0, 5.0));
-      m.cf_x_aft = c.required_number("x_aft", Range::any("m"));
-      m.cf_x_fore = c.required_number("x_fore", Range::any("m"));
-      m.cf_draft_aft = c.required_number("draft_aft", Range::non_negative("m"));
-      m.cf_draft_fore = c.required_number("draft_fore", Range::non_negative("m"));
-      m.cf_strips = static_cast<int>(c.integer("strips", 20, 1, 1000));
-      if (!(m.cf_x_fore > m.cf_x_aft)) c.error("x_fore", "must be greater than x_aft");
+      m.cf_from_hull = c.boolean("from_hull", false);
+      if (!m.cf_from_hull) {
+        m.cf_x_aft = c.required_number("x_aft", Range::any("m"));
+        m.cf_x_fore = c.required_number("x_fore", Range::any("m"));
+        m.cf_draft_aft = c.required_number("draft_aft", Range::non_negative("m"));
+        m.cf_draft_fore = c.required_number("draft_fore", Range::non_negative("m"));
+        m.cf_strips = static_cast<int>(c.integer("strips", 20, 1, 1000));
+        if (!(m.cf_x_fore > m.cf_x_aft)) c.error("x_fore", "must be greater than x_aft");
+      }
       c.finish();
     } else {
       r.raw("cross_flow");

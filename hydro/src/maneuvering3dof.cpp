@@ -1,7 +1,10 @@
 // 3-DOF reference manoeuvring model: see maneuvering3dof.hpp.
 #include "usvsim/hydro/maneuvering3dof.hpp"
 
+#include "usvsim/hydro/hull.hpp"  // clip_section (cross-flow strips from the hull sections)
+
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
@@ -22,10 +25,44 @@ ManeuveringModel3Dof::ManeuveringModel3Dof(const VesselParams& p, const FluidPro
     throw std::invalid_argument("3-DOF model: mass matrix M is not positive definite");
   }
   if (p_.cf_cd < 0.0 || p_.cf_strips < 1 || p_.cf_draft_aft < 0.0 || p_.cf_draft_fore < 0.0 ||
-      (p_.cf_cd > 0.0 && !(p_.cf_x_fore > p_.cf_x_aft))) {
+      (p_.cf_cd > 0.0 && !p_.cf_from_hull && !(p_.cf_x_fore > p_.cf_x_aft))) {
     throw std::invalid_argument("3-DOF model: bad cross-flow strips");
   }
   Minv_ = M.inverse();
+  if (p_.cf_cd > 0.0 && p_.cf_from_hull) {
+    // Each hull section's projected draft z_max - z_min below the equilibrium waterline, as the
+    // 6-DOF hull model takes it (hull.cpp), at its section centre x.
+    const HydrostaticSummary& hs = p.hydrostatics;
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(hs.pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(hs.roll, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    std::vector<double> ys, zs;
+    for (const HullSection& sec : p.hull) {
+      ys.clear();
+      zs.clear();
+      for (const Eigen::Vector2d& q : sec.yz) {
+        ys.push_back(q.x());
+        zs.push_back(q.y());
+      }
+      const double c0 = hs.z_ref + sec.x_B * R(2, 0);
+      const SectionClip c = clip_section(ys.data(), zs.data(), ys.size(), c0, R(2, 1), R(2, 2));
+      if (c.area <= 0.0) continue;
+      cf_lever_.push_back(sec.x_B - r_cg_.x());
+      cf_k_.push_back(0.5 * rho_ * p_.cf_cd * (c.z_max - c.z_min) * sec.dx);
+    }
+    if (cf_k_.empty()) throw std::invalid_argument("3-DOF model: no wet hull section");
+  } else if (p_.cf_cd > 0.0) {
+    const int n = p_.cf_strips;
+    const double len = p_.cf_x_fore - p_.cf_x_aft;
+    const double dx = len / n;
+    for (int i = 0; i < n; ++i) {
+      const double xb = p_.cf_x_aft + (i + 0.5) * dx;
+      const double draft =
+          p_.cf_draft_aft + (p_.cf_draft_fore - p_.cf_draft_aft) * (xb - p_.cf_x_aft) / len;
+      cf_lever_.push_back(xb - r_cg_.x());
+      cf_k_.push_back(0.5 * rho_ * p_.cf_cd * draft * dx);
+    }
+  }
 }
 
 void ManeuveringModel3Dof::reset(const PlanarState& s) {
@@ -43,25 +80,15 @@ Eigen::Vector3d ManeuveringModel3Dof::damping_force(double u, double v, double r
                         p_.N_vr * av * r + p_.N_rr * ar * r);
   f.y() += au * (p_.Y_uv * v + p_.Y_ur * r);
   f.z() += au * (p_.N_uv * v + p_.N_ur * r);
-  if (p_.cf_cd > 0.0) {
-    const int n = p_.cf_strips;
-    const double len = p_.cf_x_fore - p_.cf_x_aft;
-    const double dx = len / n;
-    const double k = 0.5 * rho_ * p_.cf_cd * dx;
-    double Y = 0.0, N = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double xb = p_.cf_x_aft + (i + 0.5) * dx;
-      const double draft =
-          p_.cf_draft_aft + (p_.cf_draft_fore - p_.cf_draft_aft) * (xb - p_.cf_x_aft) / len;
-      const double lever = xb - r_cg_.x();
-      const double U = v + lever * r;
-      const double q = k * draft * std::abs(U) * U;
-      Y -= q;
-      N -= q * lever;
-    }
-    f.y() += Y;
-    f.z() += N;
+  double Y = 0.0, N = 0.0;
+  for (std::size_t i = 0; i < cf_k_.size(); ++i) {
+    const double U = v + cf_lever_[i] * r;
+    const double q = cf_k_[i] * std::abs(U) * U;
+    Y -= q;
+    N -= q * cf_lever_[i];
   }
+  f.y() += Y;
+  f.z() += N;
   return f;
 }
 

@@ -19,7 +19,11 @@ struct VerifyResult {
   double heading_rms_error_deg = 0.0;
   double yaw_rate_rms_error = 0.0;    // rad/s
   double distance_travelled_m = 0.0;  // by the 6-DOF vessel
-  double tolerance_fraction = 0.10;   // passed: RMS error <= 10% of the distance travelled
+  // passed: both criteria (and the 6-DOF run did not fail)
+  double tolerance_fraction = 0.10;     // position RMS error <= 10 % of the distance travelled
+  double heading_tolerance_deg = 10.0;  // heading RMS error <= 10 deg
+  bool position_passed = false;
+  bool heading_passed = false;
   bool passed = false;
   bool run_failed = false;
   std::string failure_reason;

@@ -14,7 +14,8 @@
 //              Y_v v + Y_r r + Y_|v|v |v| v + Y_|r|v |r| v + Y_|v|r |v| r + Y_|r|r |r| r,
 //              N_v v + N_r r + N_|v|v |v| v + N_|r|v |r| v + N_|v|r |v| r + N_|r|r |r| r)
 //            + |u| (0, Y_|u|v v + Y_|u|r r, N_|u|v v + N_|u|r r)  (lift: hull trailing edge, fins)
-//            + cross-flow strips (ManeuveringParams, Fossen's crossFlowDrag principle),
+//            + cross-flow strips (ManeuveringParams, Fossen's crossFlowDrag principle: a linear
+//              draft profile, or the hull's own sections at rest with cf_from_hull),
 //   all on the relative velocity (u, v) = (u_r, v_r).
 // Integrated with the classical 4th-order Runge–Kutta scheme, tau held over the step.
 //
@@ -25,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <vector>
 
 #include "usvsim/hydro/thruster.hpp"
 #include "usvsim/hydro/vessel.hpp"
@@ -74,6 +76,8 @@ class ManeuveringModel3Dof {
   double m_, izz_;
   Eigen::Matrix3d Minv_;
   Eigen::Vector3d r_cg_;
+  // Cross-flow strips (built once): lever x_i - x_g (m) and 1/2 rho Cd h_i dx_i (kg/m).
+  std::vector<double> cf_lever_, cf_k_;
   ThrusterBank thrusters_;
   Eigen::Vector2d current_N_ = Eigen::Vector2d::Zero();
   PlanarState s_;

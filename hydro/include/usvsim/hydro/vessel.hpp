@@ -140,10 +140,13 @@ struct ManeuveringParams {
   //   Y = -1/2 rho Cd sum T(x) dx |v_r + x r| (v_r + x r),  N = same with the lever x,
   // over `strips` strips from x_aft to x_fore (B frame) with a draft varying linearly from
   // draft_aft to draft_fore. cd = 0 switches it off.
+  // cf_from_hull: the strips are instead the hull's own sections with their projected drafts
+  // at the floating equilibrium (the cross-flow integrand of the 6-DOF hull at rest).
   double cf_cd = 0.0;
   double cf_x_aft = 0.0, cf_x_fore = 0.0;
   double cf_draft_aft = 0.0, cf_draft_fore = 0.0;
   int cf_strips = 20;
+  bool cf_from_hull = false;
   bool munk_moment = true;  // keep (M_A22 - M_A11) u_r v_r in C_A (as HullCoefficients)
 };
 
