@@ -1,9 +1,23 @@
 # Maritime Robotics Otter USV, with the published parameters of Fossen's model:
 #   T. I. Fossen (2021), "Handbook of Marine Craft Hydrodynamics and Motion Control", 2nd ed.,
-#   Wiley, and the open-source Python Vehicle Simulator, vehicles/otter.py
-#   (github.com/cybergalactic/PythonVehicleSimulator, read 2025). Values marked "otter.py" are
-#   Fossen's; "assumed" ones are ours (the model does not need them or does not give them).
-#   Schema: assets/vessels/README.md.
+#   Wiley, and the open-source Python Vehicle Simulator, src/python_vehicle_simulator/vehicles/
+#   otter.py and lib/gnc.py (github.com/cybergalactic/PythonVehicleSimulator), otter.py as of
+#   its last change, commit 61a8f411 of 2024-03-11 ("Update otter.py"; read 2026-12). Values
+#   marked "otter.py" are Fossen's; "assumed" ones are ours (the model does not need them or
+#   does not give them). Schema: assets/vessels/README.md.
+#
+# What changed with the 2024-03 otter.py (this asset followed an older one): the payload sits at
+#   rp = (0.05, 0, -0.35) m (was (0, 0, -0.35)), which moves the CG and the inertia; the Munk
+#   moment is in the added-mass Coriolis matrix (m2c(MA, nu_r), the cancellation commented
+#   out); a linear sway damping Yv = -M22 / T_sway with T_sway = 1 s; the propellers' first-
+#   order lag acts on the shaft speed with T_n = 0.1 s (was 1.0 s, on thrust here).
+#
+# The one deliberate deviation: the CG's longitudinal position (see `cg`). otter.py puts the CG
+# 0.153 m forward of midship, its added mass and linear damping at midship (its CO) and the
+# cross-flow strips about midship; a hull with our pontoons (LCB 0.069 m aft of midship) would
+# trim 5.6 deg by the bow with that CG, so the CG stays over our LCB and Fossen's added masses
+# and damping act at the CG (as the 6-DOF hull model applies them). tests/unit/hydro_3dof.cpp
+# checks the 3-DOF model against otter.py's own equations with otter.py's CG.
 #
 # Hull: two pontoons, beam 0.25 m each, centred at y = +-0.395 m, L = 2.0 m, waterplane
 # coefficient Cw = 0.75 and block coefficient Cb = 0.4 per pontoon (otter.py). The pontoon
@@ -25,36 +39,38 @@ length_oa: 2.0        # m, otter.py L
 beam: 1.08            # m, otter.py B
 draft: 0.195          # m, otter.py T = nabla / (2 Cb B_pont L)
 mass: 80.0            # kg, otter.py m = 55 kg hull + mp = 25 kg payload
-# CG: otter.py gives rg = (0.2, 0, -0.2) m (hull) and rp = (0, 0, -0.35) m (payload), combined
-# (0.1375, 0, -0.246875) m. The vertical position is kept. Fossen's linear model has no
-# trimming moment (its restoring matrix acts about level trim), i.e. it floats level: we place
-# the CG longitudinally over our pontoons' LCB (-0.0686 m from midship) so that it does too.
+# CG: otter.py gives rg = (0.2, 0, -0.2) m (hull) and rp = (0.05, 0, -0.35) m (payload),
+# combined (0.153125, 0, -0.246875) m. The vertical position is kept. Fossen's linear model has
+# no trimming moment (its restoring matrix acts about level trim), i.e. it floats level: we
+# place the CG longitudinally over our pontoons' LCB (-0.0686 m from midship) so that it does
+# too (the deviation stated at the top).
 cg: [-0.0686, 0.0, -0.246875]
 # otter.py: Ig = m diag(R44^2, R55^2, R66^2) - m S(rg)^2 - mp S(rp)^2 with m = 55 kg,
-# R44 = 0.4 B, R55 = R66 = 0.25 L, rg the combined CG: diagonal 16.679, 21.204, 14.790 kg m^2.
-# Its product of inertia I_xz = 1.87 kg m^2 is dropped (body axes taken as principal axes).
-inertia: [16.6789, 21.2044, 14.7898]
+# R44 = 0.4 B, R55 = R66 = 0.25 L, rg the combined CG: diagonal 16.6789, 21.5167, 15.1021 kg m^2.
+# Its product of inertia I_xz = 2.517 kg m^2 is dropped (body axes taken as principal axes).
+inertia: [16.6789, 21.5167, 15.1021]
 
 hull:
-  cd_sway: 1.0        # Hoerner 2-D curve at B_pont/(2T) = 0.64 (otter.py uses Hoerner(B_pont, T))
+  cd_sway: 1.004      # otter.py's Hoerner(B_pont, T): gnc.py's table at B_pont/(2T) = 0.641
   cd_heave: 1.0       # assumed
   form_factor: 1.1    # assumed: slender pontoons
   residuary_coefficient: 0.0
   # otter.py "best practice" added mass: Xudot = -0.1 m, Yvdot = -1.5 m, Zwdot = -1.0 m with the
-  # hull mass m = 55 kg; Kpdot = -0.2 Ixx, Mqdot = -0.8 Iyy, Nrdot = -1.7 Izz.
-  added_mass: [5.5, 82.5, 55.0, 3.33578, 16.96355, 25.14273]
+  # hull mass m = 55 kg; Kpdot = -0.2 Ixx, Mqdot = -0.8 Iyy, Nrdot = -1.7 Izz (Ig above).
+  added_mass: [5.5, 82.5, 55.0, 3.33578, 17.21336, 25.67357]
   damping_ratio: {heave: 0.3, roll: 0.2, pitch: 0.4}   # otter.py relative damping
   # otter.py damping that the strips do not produce:
   #   surge: Xu = -24.4 g / Umax = -77.55 N s/m (Umax = 6 kn at the bollard thrust 24.4 kgf);
   #          our pontoons' friction line (ITTC-57, 1+k = 1.1) already gives 23.3 N at Umax, so
   #          the extra linear surge damping is (239.36 - 23.26) / 3.0864 = 67.42 N s/m: the
   #          published top speed at the published thrust is kept.
-  #   yaw:   Nr = -M66 / T_yaw = -41.445 N m s (T_yaw = 1 s, M66 = 41.445 kg m^2 at otter.py's
-  #          origin), and the nonlinear term 10 |Nr| |r| r = 414.45 |r| r.
+  #   sway:  Yv = -M22 / T_sway = -162.5 N s/m (T_sway = 1 s, M22 = m + A22 = 162.5 kg).
+  #   yaw:   Nr = -M66 / T_yaw = -42.6515 N m s (T_yaw = 1 s, M66 = Izz + m x_g^2 + A66 =
+  #          42.6515 kg m^2 at otter.py's origin), and the nonlinear term 10 |Nr| |r| r.
   extra_damping:
-    linear: [67.4234, 0.0, 41.445]
-    quadratic: [0.0, 0.0, 414.45]
-  munk_moment: false   # otter.py: "assume that the Munk moment in yaw can be neglected"
+    linear: [67.4234, 162.5, 42.6515]
+    quadratic: [0.0, 0.0, 426.515]
+  munk_moment: true    # otter.py 2024-03: C_A = m2c(MA, nu_r) with the Munk moment
   lift: false          # otter.py has no hull lift terms (its Nr stabilises it)
   # generated by tools/hullgen.py otter: 32 sections, evenly spaced, dx = 0.0625 m
   sections:
@@ -92,26 +108,32 @@ hull:
     - {x: 0.96875, dx: 0.0625, yz: [[0.395, 0.160028], [0.364999, 0.098853], [0.364999, -0.154816], [-0.364999, -0.154816], [-0.364999, 0.098853], [-0.395, 0.160028], [-0.425001, 0.098853], [-0.425001, -0.254816], [0.425001, -0.254816], [0.425001, 0.098853], [0.395, 0.160028]]}
 
 # Two propellers, [left (port), right (starboard)]; no bow thruster. otter.py: lever arms
-# y = -+0.395 m; thrust k_pos n|n| forward with n_max = sqrt(0.5 * 24.4 g / k_pos), i.e. at most
+# y = -+0.395 m; thrust k_pos n|n| ahead, k_neg n|n| astern, k_pos = 0.02216 / 2,
+# k_neg = 0.01289 / 2 N s^2/rad^2, n_max = sqrt(0.5 * 24.4 g / k_pos), i.e. at most
 # 0.5 * 24.4 * 9.81 = 119.68 N per propeller, reverse at most 0.5 * 13.6 * 9.81 = 66.71 N.
-# otter.py's propeller revolutions follow a first-order lag with T_n = 1.0 s; here the thrust
-# does (tau = 1.0 s).
+# The shaft speed follows a first-order lag with T_n = 0.1 s (otter.py 2024-03).
 thrusters:
   - name: left
     position: [-0.95, -0.395, 0.2]   # m; x and z assumed (aft end of the pontoon, below it)
     direction: [1.0, 0.0, 0.0]
-    max_thrust: 119.68
-    min_thrust: -66.71
-    tau: 1.0
+    max_thrust: 119.682
+    min_thrust: -66.708
+    lag: shaft_speed
+    tau: 0.1           # s, otter.py T_n
+    k_forward: 0.01108
+    k_reverse: 0.006445
     deadband: 0.0
     diameter: 0.1      # m, assumed
     efficiency: 0.4    # assumed
   - name: right
     position: [-0.95, 0.395, 0.2]
     direction: [1.0, 0.0, 0.0]
-    max_thrust: 119.68
-    min_thrust: -66.71
-    tau: 1.0
+    max_thrust: 119.682
+    min_thrust: -66.708
+    lag: shaft_speed
+    tau: 0.1           # s, otter.py T_n
+    k_forward: 0.01108
+    k_reverse: 0.006445
     deadband: 0.0
     diameter: 0.1
     efficiency: 0.4
@@ -129,24 +151,26 @@ windage:               # assumed (otter.py has no wind model)
   z_centroid: -0.3
 
 # 3-DOF reference model with otter.py's published numbers, at the CG:
-#   m11 = m_total + 5.5, m22 = m_total + 82.5, m33 = Izz + 25.143 (otter.py's added masses)
+#   m11 = m_total + 5.5, m22 = m_total + 82.5, m33 = Izz + 25.674 (otter.py's added masses)
 #   X_u, X_uu: least squares of the same surge resistance as the hull model above (friction
 #     line + the extra 67.42 N s/m), 0.25 m/s to Umax (max error 0.5 %); otter.py's own Xu is
 #     -77.55 N s/m (linear only, same top speed).
-#   N_r = -41.445 N m s, N_rr = -414.45 N m s^2 (otter.py), no linear sway damping (Yv = 0).
-#   Cross-flow as otter.py's crossFlowDrag(L, B_pont, T): 20 strips over L = 2 m, T = 0.195 m,
-#   Cd = Hoerner(B_pont, T) = 1.0, one pontoon's draft per strip.
-#   No Munk moment in yaw (otter.py).
+#   Y_v = -162.5 N s/m, N_r = -42.6515 N m s, N_rr = -426.515 N m s^2 (otter.py).
+#   Cross-flow as otter.py's crossFlowDrag(L, B_pont, T) (one pontoon's draft per strip,
+#   Cd = Hoerner(B_pont, T) = 1.004), on the hull's own sections (from_hull) so that it is the
+#   6-DOF hull's cross-flow at rest: 2.0 m of pontoon at 0.16-0.195 m draft, where otter.py
+#   sums 21 points over 2.1 m at T = 0.1951 m and rho = 1026 (5 % more lateral area).
+#   Munk moment in yaw included (otter.py 2024-03).
 reference_model:
   m11: 85.5
   m22: 162.5
-  m33: 39.93257
+  m33: 40.77567
   X_u: -68.3916
   X_uu: -3.0373
-  N_r: -41.445
-  N_rr: -414.45
-  munk_moment: false
-  cross_flow: {cd: 1.0, x_aft: -1.0, x_fore: 1.0, draft_aft: 0.195, draft_fore: 0.195,
-               strips: 20}
+  Y_v: -162.5
+  N_r: -42.6515
+  N_rr: -426.515
+  munk_moment: true
+  cross_flow: {cd: 1.004, from_hull: true}
 
 # Mixer geometry derived from the thrusters: alpha = 0, y_ST = 0.395 m, x_BT = 0 (no bow thruster).

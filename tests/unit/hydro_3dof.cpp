@@ -1,9 +1,14 @@
 // 3-DOF reference model: closed-form steady states (surge speed under constant thrust, turn
 // rate under differential thrust), drift with a current, the thruster lag feeding it, and
-// RK4's fourth-order convergence.
+// RK4's fourth-order convergence; Fossen's Otter against otter.py's own equations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "usvsim/hydro/maneuvering3dof.hpp"
@@ -154,6 +159,134 @@ TEST(Maneuvering3Dof, Rk4IsFourthOrder) {
   // and the non-smooth |.| terms.
   EXPECT_GT(e1 / e2, 10.0);
   EXPECT_LT(e1 / e2, 22.0);
+}
+
+// Fossen's Otter with otter.py's own geometry (CG 0.153125 m forward of its origin CO =
+// midship), from the numbers of otter.py (PythonVehicleSimulator 61a8f411, 2024-03-11),
+// written about the CG as ManeuveringParams takes them: the diagonal added mass and the
+// linear damping otter.py applies at CO become, with d = x_CO - x_G,
+//   m23 = A22 d, m33 = Izz + A66 + A22 d^2, Y_r = N_v = Yv d, N_r = Nr + Yv d^2,
+// and its crossFlowDrag (21 points x = -1.0 ... 1.0 m, dx = 0.1 m, rho 1026) is 21 strips from
+// -1.05 to 1.05 m with Cd scaled by 1026 / 1025.
+VesselParams fossen_otter() {
+  VesselParams p;
+  p.name = "otter.py";
+  const double m_hull = 55.0, mp = 25.0;
+  const Eigen::Vector3d rp(0.05, 0.0, -0.35);
+  const Eigen::Vector3d rg = (m_hull * Eigen::Vector3d(0.2, 0.0, -0.2) + mp * rp) / 80.0;
+  p.mass = 80.0;
+  p.r_cg_B = rg;
+  // Ig = m diag(R44^2, R55^2, R66^2) - m S(rg)^2 - mp S(rp)^2: Izz = m (R66^2 + xg^2) + mp xp^2.
+  const double izz = m_hull * (0.25 * 0.25 * 4.0 + rg.x() * rg.x()) + mp * rp.x() * rp.x();
+  p.inertia_cg_B = Eigen::Vector3d(16.6789, 21.5167, izz).asDiagonal();
+  const double A11 = 0.1 * m_hull, A22 = 1.5 * m_hull, A66 = 1.7 * izz;
+  const double d = -rg.x();
+  const double Yv = -(p.mass + A22) / 1.0;                          // T_sway = 1 s
+  const double Nr = -(izz + p.mass * rg.x() * rg.x() + A66) / 1.0;  // T_yaw = 1 s, at CO
+  ManeuveringParams& m = p.maneuvering;
+  m.m11 = p.mass + A11;
+  m.m22 = p.mass + A22;
+  m.m23 = A22 * d;
+  m.m33 = izz + A66 + A22 * d * d;
+  m.X_u = -24.4 * 9.81 / (6.0 * 0.5144);  // Xu from Umax = 6 kn at the bollard thrust
+  m.Y_v = Yv;
+  m.Y_r = Yv * d;
+  m.N_v = Yv * d;
+  m.N_r = Nr + Yv * d * d;
+  m.N_rr = 10.0 * Nr;  // otter.py: -10 |Nr| |r| r, a pure moment
+  m.munk_moment = true;
+  const double T = 80.0 / 1025.0 / (2.0 * 0.4 * 0.25 * 2.0);  // draft from Cb_pont = 0.4
+  m.cf_cd = 1.0041845 * 1026.0 / 1025.0;  // gnc.Hoerner(0.25, T) = 1.0041845 (B/2T = 0.641)
+  m.cf_x_aft = -1.05;
+  m.cf_x_fore = 1.05;
+  m.cf_draft_aft = m.cf_draft_fore = T;
+  m.cf_strips = 21;
+  for (double y : {-0.395, 0.395}) {
+    ThrusterParams t;
+    t.name = y < 0 ? "left" : "right";
+    t.position_B = Eigen::Vector3d(-0.95, y, 0.2);
+    t.direction_B = Eigen::Vector3d::UnitX();
+    t.max_thrust = 0.5 * 24.4 * 9.81;
+    t.min_thrust = -0.5 * 13.6 * 9.81;
+    t.lag = ThrusterParams::Lag::shaft_speed;
+    t.tau = 0.1;  // T_n
+    t.k_forward = 0.02216 / 2.0;
+    t.k_reverse = 0.01289 / 2.0;
+    t.diameter = 0.1;
+    t.efficiency = 0.4;
+    p.thrusters.push_back(t);
+  }
+  return p;
+}
+
+TEST(Maneuvering3Dof, FossenOtterMatchesOtterPy) {
+  // tests/data/otter_py_reference.csv: tools/otter_reference.py on otter.py, the planar subset
+  // of its equations with RK4 at 1 ms; program and current as below (the file's first line).
+  std::ifstream f(std::string(USVSIM_SOURCE_DIR) + "/tests/data/otter_py_reference.csv");
+  ASSERT_TRUE(f.good());
+  std::string line;
+  std::getline(f, line);  // comment
+  std::getline(f, line);  // header
+  std::vector<std::array<double, 7>> ref;
+  while (std::getline(f, line)) {
+    std::array<double, 7> row{};
+    std::stringstream ss(line);
+    for (double& x : row) {
+      std::string cell;
+      std::getline(ss, cell, ',');
+      x = std::stod(cell);
+    }
+    ref.push_back(row);
+  }
+  ASSERT_EQ(ref.size(), 37u);
+
+  const VesselParams p = fossen_otter();
+  ManeuveringModel3Dof model(p);
+  PlanarState s0;
+  s0.x = p.r_cg_B.x();
+  model.reset(s0);
+  const double beta = 60.0 * std::acos(-1.0) / 180.0;
+  model.set_current_N(0.3 * Eigen::Vector2d(std::cos(beta), std::sin(beta)));
+  struct Seg {
+    double t0, left, right;
+  };
+  const std::vector<Seg> program{{0.0, 60.0, 60.0},
+                                 {8.0, 80.0, 40.0},
+                                 {16.0, 40.0, 90.0},
+                                 {24.0, -30.0, 30.0},
+                                 {30.0, 50.0, 50.0}};
+  const double dt = 0.001;
+  double max_dp = 0.0, max_dpsi = 0.0, max_dv = 0.0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const double t_out = ref[k][0];
+    while (model.time() < t_out - 0.5 * dt) {
+      const double t = model.time();
+      std::vector<double> cmd{program[0].left, program[0].right};
+      for (const Seg& sg : program) {
+        if (t >= sg.t0 - 1e-9) cmd = {sg.left, sg.right};
+      }
+      model.set_thruster_commands(cmd);
+      model.step(dt);
+    }
+    const PlanarState& s = model.state();
+    const Eigen::Vector2d pco = model.reference_point_N();
+    const double v_co = s.v - p.r_cg_B.x() * s.r;  // otter.py's nu is at CO
+    max_dp = std::max(max_dp, std::hypot(pco.x() - ref[k][1], pco.y() - ref[k][2]));
+    max_dpsi =
+        std::max(max_dpsi, std::abs(std::remainder(s.psi - ref[k][3], 2.0 * std::acos(-1.0))));
+    max_dv = std::max(
+        {max_dv, std::abs(s.u - ref[k][4]), std::abs(v_co - ref[k][5]), std::abs(s.r - ref[k][6])});
+  }
+  // The vessel covers 42 m in 36 s. Both integrate the same equations with RK4 at 1 ms; the
+  // differences left are this model's thrust held at its end-of-step value over each step (a
+  // shift of the thrust history by dt/2 = 0.5 ms: about 1 mm at 2 m/s) and otter.py's rounding
+  // of its tabulated numbers (Ixx, Iyy here to 4 decimals: they do not enter the planar model).
+  // Found when written: 3 mm, 0.011 deg, 0.3 mm/s. Each old-Otter term, put back alone, moves
+  // the track by metres (measured: Munk moment off 16.6 m, no sway damping 40 m, a 1 s lag on
+  // thrust 3.2 m, the added mass and damping at the CG instead of CO 2.9 m).
+  EXPECT_LT(max_dp, 0.01) << "max position error (m)";
+  EXPECT_LT(max_dpsi, 1e-3) << "max heading error (rad)";
+  EXPECT_LT(max_dv, 2e-3) << "max velocity error (m/s, rad/s)";
 }
 
 }  // namespace
