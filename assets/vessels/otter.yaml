@@ -17,7 +17,13 @@
 # cross-flow strips about midship; a hull with our pontoons (LCB 0.069 m aft of midship) would
 # trim 5.6 deg by the bow with that CG, so the CG stays over our LCB and Fossen's added masses
 # and damping act at the CG (as the 6-DOF hull model applies them). tests/unit/hydro_3dof.cpp
-# checks the 3-DOF model against otter.py's own equations with otter.py's CG.
+# checks the 3-DOF model against otter.py's own equations with otter.py's CG (3 mm over 51 m).
+# This asset's 3-DOF model on the same 36 s manoeuvre (tests/data/otter_py_reference.csv) is
+# 7.5 m RMS (15 % of 51 m) and 21.5 deg RMS in heading away from otter.py (the previous asset:
+# 10.5 m, 22 deg): Fossen's Otter with the Munk moment is directionally unstable above about
+# 1.4 m/s (1.0 m/s at our CG), so a small difference in the yaw balance grows. Matching it needs
+# pontoons with their LCB 0.153 m forward of midship (a fuller bow), then otter.py's CG and
+# the added mass and linear damping at midship in both models: not done.
 #
 # Hull: two pontoons, beam 0.25 m each, centred at y = +-0.395 m, L = 2.0 m, waterplane
 # coefficient Cw = 0.75 and block coefficient Cb = 0.4 per pontoon (otter.py). The pontoon

@@ -205,7 +205,12 @@ TEST_P(BothVessels, StraightLineSpeedMatchesResistance) {
   std::vector<double> cmd(v.thrusters.size(), 0.0);
   cmd[0] = cmd[1] = 60.0;
   w.set_thruster_commands(cmd);
-  run(w, 90.0);
+  // 30 s: more than 10 surge time constants (m11 / (dR/du): 2.3 s V2500, 0.8 s Otter). Not
+  // longer: Fossen's Otter with the Munk moment (otter.py 2024-03) is directionally unstable
+  // above about 1.0 m/s at our CG (1.4 m/s at otter.py's: Clarke's linear criterion
+  // Y_v N_r < ((m + A11) U - Y_r)((A22 - A11) U - N_v)), so round-off asymmetry grows, e^0.6t
+  // here: 1e-11 rad/s at 25 s, 0.1 rad/s at 75 s, where it settles into a turn.
+  run(w, 30.0);
   const hydro::HullModel& hull = w.hull();
   const double X = 2.0 * 60.0 * v.thrusters[0].direction_B.x();
   // Steady speed of the resistance model: R(u) = X (bisection).

@@ -277,7 +277,7 @@ TEST(Maneuvering3Dof, FossenOtterMatchesOtterPy) {
     max_dv = std::max(
         {max_dv, std::abs(s.u - ref[k][4]), std::abs(v_co - ref[k][5]), std::abs(s.r - ref[k][6])});
   }
-  // The vessel covers 42 m in 36 s. Both integrate the same equations with RK4 at 1 ms; the
+  // The vessel covers 51 m in 36 s. Both integrate the same equations with RK4 at 1 ms; the
   // differences left are this model's thrust held at its end-of-step value over each step (a
   // shift of the thrust history by dt/2 = 0.5 ms: about 1 mm at 2 m/s) and otter.py's rounding
   // of its tabulated numbers (Ixx, Iyy here to 4 decimals: they do not enter the planar model).
