@@ -9,7 +9,7 @@
 //   C_RB  nu_r = (-m r v_r, m r u_r, 0)                   (x_g = 0: the model is at the CG)
 //   C_A   nu_r = (-A22 v_r r - A23 r^2, A11 u_r r, (A22 - A11) u_r v_r + A23 u_r r)
 //           with A11 = m11 - m, A22 = m22 - m, A23 = m23 (Fossen eq. 6.99 form); the yaw
-//           (Munk) component is dropped when munk_moment is false (Fossen's Otter).
+//           (Munk) component is dropped when munk_moment is false (otter.py before 2024-03).
 //   -D nu_r = (X_u u + X_|u|u |u| u,
 //              Y_v v + Y_r r + Y_|v|v |v| v + Y_|r|v |r| v + Y_|v|r |v| r + Y_|r|r |r| r,
 //              N_v v + N_r r + N_|v|v |v| v + N_|r|v |r| v + N_|v|r |v| r + N_|r|r |r| r)
