@@ -67,9 +67,10 @@ def main():
                          (n_c[0] - n[0]) / o.T_n, (n_c[1] - n[1]) / o.T_n])
 
     x = np.zeros(8)
-    print(f"# {os.path.basename(__file__)} on otter.py (PythonVehicleSimulator 61a8f411, "
-          f"2024-03-11): planar subset, RK4 dt = {DT} s; current {V_CURRENT} m/s to "
-          f"{BETA_CURRENT_DEG} deg; program {PROGRAM}")
+    print(f"# made by: /usr/bin/python3 tools/otter_reference.py PVS_ROOT > "
+          f"tests/data/otter_py_reference.csv, PVS_ROOT = PythonVehicleSimulator at 61a8f411 "
+          f"(otter.py of 2024-03-11): planar subset, RK4 dt = {DT} s; current {V_CURRENT} m/s to "
+          f"{BETA_CURRENT_DEG} deg; program (t, [left, right] N) {PROGRAM}")
     print("t,x,y,psi,u,v,r")
     steps = int(round(T_END / DT))
     for k in range(steps + 1):
