@@ -94,7 +94,23 @@ hull:
 # yaw arm of the pair is therefore y cos(a) - |x - x_G| sin(a) = 0.295 - 0.163 = 0.13 m, not the
 # mixer's y_ST cos(a) (the paper neglects the sin(a) terms).
 # Settling times 2 s (stern) and 1 s (bow) from the paper -> tau = T_s / 4.
-# Efficiency eta is an overall (propeller x motor x controller) figure, assumed.
+# Power (thruster.hpp): momentum theory with the advance speed, P = T (V_a + v_i) / eta. Both the
+# disc diameter and eta are ASSUMED (no thruster data of the real vessel are public); checked
+# for plausibility:
+#   - diameter 0.12 m (stern): disc loading at the 100 N rating T / A = 8.8 kPa, static induced
+#     velocity sqrt(T / (2 rho A)) = 2.1 m/s, of the order of the 3 m/s top speed, as usual for
+#     small electric pod/outboard thrusters of that rating (propellers of 0.1-0.15 m).
+#   - eta 0.35 divides the IDEAL actuator-disc power, so it is the product of the propeller's
+#     figure of merit against an ideal disc (about 0.5-0.7 for small open propellers: blade
+#     friction, swirl, tip and hub losses at Reynolds numbers near 1e5) and motor x controller
+#     (0.7-0.85): 0.35-0.6. 0.35 is the low (conservative) end, kept so that the battery
+#     figures do not flatter the vessel. Static, at 100 N: 208 W ideal, 593 W electrical;
+#     with 22 N per thruster at V_a = 1.4 m/s: 119 W each (61 W static, the bollard figure;
+#     at 1.4 m/s the toe-in and the wake make V_a = 1.34 m/s: 116 W).
+#   - wake fraction w = 0.03 (stern): Taylor's twin-screw estimate w = 0.55 C_B - 0.20 with
+#     C_B = 0.42 (displaced volume / (L_WL B_WL T)) (e.g. Harvald 1983, "Resistance and
+#     Propulsion of Ships"); pods below a transom see little hull wake. Bow: 0 (its
+#     advance speed is the sway velocity through the tunnel axis; no hull wake in that sense).
 thrusters:
   - name: stern_left
     position: [-1.1, -0.30, 0.15]   # m; prop shaft 15 cm below the design waterline
@@ -103,8 +119,9 @@ thrusters:
     min_thrust: -60.0                # N, DESIGN.md (reverse)
     tau: 0.5                         # s, settling time 2 s
     deadband: 0.0                    # N
-    diameter: 0.12                   # m, assumed
-    efficiency: 0.35                 # assumed
+    diameter: 0.12                   # m, assumed (see above)
+    efficiency: 0.35                 # overall, assumed (see above)
+    wake_fraction: 0.03              # Taylor, twin screw (see above)
   - name: stern_right
     position: [-1.1, 0.30, 0.15]
     direction: [0.984808, -0.173648, 0.0]
@@ -114,6 +131,7 @@ thrusters:
     deadband: 0.0
     diameter: 0.12
     efficiency: 0.35
+    wake_fraction: 0.03
   # Bow tunnel thruster, +thrust pushes the bow to starboard. Deliberately weak (DESIGN.md):
   # a 0.5 m/s beam current needs about 0.5 rho Cd A_lat U^2 = 0.5 * 1025 * 0.65 * 0.47 * 0.25
   # = 39 N of side force, more than its 25 N.
@@ -126,6 +144,7 @@ thrusters:
     deadband: 0.0
     diameter: 0.07                   # m, tunnel, assumed
     efficiency: 0.3                  # assumed (tunnel losses)
+    wake_fraction: 0.0
 
 electrical:
   bus_voltage: 24.0     # V, assumed
@@ -146,9 +165,15 @@ windage:
 #   M: m11 = m + A11, m22 = m + A22, m33 = Izz + A66 with the strip added masses above.
 #   surge: X_u, X_uu least squares of the hull's resistance curve (ITTC-57 + form factor + C_R)
 #          over 0.25-3 m/s, relative errors weighted (max 2.6 %).
-#   sway/yaw: cross-flow strips with the hull's Cd and a linear draft profile with the same
-#          lateral area (pure sway) and the same sum h |x - x_G|^3 dx (pure yaw) as the
-#          sections' projected drafts;
+#   sway/yaw: cross-flow strips with the hull's Cd on the hull's own sections, each with its
+#          projected draft at the floating equilibrium (from_hull: the 6-DOF hull's cross-flow
+#          integrand at rest). An earlier linear draft profile (0.2666 m aft to 0.1087 m fore,
+#          fitted to the lateral area and to sum h |x - x_G|^3 dx) matched pure sway and pure
+#          yaw but not their coupling (pure yaw at 0.47 rad/s: Y = -1.36 N against the hull's
+#          -4.38 N; pure sway at 0.2 m/s: N = +0.06 N m against -0.59 N m), and the V2500's spin
+#          drifted 13.8 deg RMS in heading from the 6-DOF run; now the planar hull forces agree
+#          at any (u, v, r) at rest trim and the spin is 6.1 deg RMS: what remains is the 6-DOF
+#          hull's 0.7 deg heel in the spin (about 1 % more yaw damping), which 3 DOF cannot have;
 #          lift terms |u| (Y_uv v + Y_ur r, N_uv v + N_ur r) from the transom's 2-D sway added
 #          mass a22 = 54.42 kg/m at x_TE - x_G = -1.0841 m and the skeg (0.5 rho A C_La =
 #          23.17 kg/m at x - x_G = -0.7841 m): Y_uv = -(a22 + k_s), Y_ur = N_uv =
@@ -165,8 +190,7 @@ reference_model:
   N_uv: 77.1651
   N_ur: -78.2064
   munk_moment: true
-  cross_flow: {cd: 0.65, x_aft: -1.25, x_fore: 1.25, draft_aft: 0.2666, draft_fore: 0.1087,
-               strips: 32}
+  cross_flow: {cd: 0.65, from_hull: true}
 
 # Mixer geometry (paper eq. "control mixer") is derived from the thrusters when not given:
 # alpha = 10 deg, y_ST = 0.30 m, x_BT = 0.95 - (-0.1659) = 1.116 m.

@@ -295,6 +295,13 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
         p.diameter = t.required_number("diameter", Range::positive("m"));
         p.efficiency = t.required_number(
             "efficiency", Range{.lo = 0.0, .hi = 1.0, .lo_inclusive = false, .unit = ""});
+        p.wake_fraction = t.number("wake_fraction", 0.0,
+                                   Range{.lo = 0.0, .hi = 1.0, .hi_inclusive = false, .unit = ""});
+        if (t.choice("lag", "thrust", {"thrust", "shaft_speed"}) == "shaft_speed") {
+          p.lag = hydro::ThrusterParams::Lag::shaft_speed;
+          p.k_forward = t.required_number("k_forward", Range::positive("N s^2/rad^2"));
+          p.k_reverse = t.required_number("k_reverse", Range::positive("N s^2/rad^2"));
+        }
         thruster_marks.push_back(t.mark_of("position"));
         t.finish();
         v.thrusters.push_back(p);
@@ -353,12 +360,15 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
     if (r.has("cross_flow")) {
       MapReader c = r.map("cross_flow");
       m.cf_cd = c.required_number("cd", Range::closed(0.0, 5.0));
-      m.cf_x_aft = c.required_number("x_aft", Range::any("m"));
-      m.cf_x_fore = c.required_number("x_fore", Range::any("m"));
-      m.cf_draft_aft = c.required_number("draft_aft", Range::non_negative("m"));
-      m.cf_draft_fore = c.required_number("draft_fore", Range::non_negative("m"));
-      m.cf_strips = static_cast<int>(c.integer("strips", 20, 1, 1000));
-      if (!(m.cf_x_fore > m.cf_x_aft)) c.error("x_fore", "must be greater than x_aft");
+      m.cf_from_hull = c.boolean("from_hull", false);
+      if (!m.cf_from_hull) {
+        m.cf_x_aft = c.required_number("x_aft", Range::any("m"));
+        m.cf_x_fore = c.required_number("x_fore", Range::any("m"));
+        m.cf_draft_aft = c.required_number("draft_aft", Range::non_negative("m"));
+        m.cf_draft_fore = c.required_number("draft_fore", Range::non_negative("m"));
+        m.cf_strips = static_cast<int>(c.integer("strips", 20, 1, 1000));
+        if (!(m.cf_x_fore > m.cf_x_aft)) c.error("x_fore", "must be greater than x_aft");
+      }
       c.finish();
     } else {
       r.raw("cross_flow");

@@ -64,10 +64,17 @@ struct ThrusterParams {
   Eigen::Vector3d direction_B = Eigen::Vector3d::UnitX();  // unit: force of a positive thrust
   double max_thrust = 0.0;                                 // N, > 0, forward limit
   double min_thrust = 0.0;                                 // N, <= 0, reverse limit
-  double tau = 0.5;         // s, > 0, first-order lag time constant (settling ~ 4 tau)
-  double deadband = 0.0;    // N, >= 0: |command| < deadband gives no thrust
-  double diameter = 0.1;    // m, > 0, propeller disc diameter (momentum-theory power)
-  double efficiency = 0.5;  // (0, 1], eta in P = |T|^1.5 / (eta sqrt(2 rho A_disc))
+  double tau = 0.5;            // s, > 0, first-order lag time constant (settling ~ 4 tau)
+  double deadband = 0.0;       // N, >= 0: |command| < deadband gives no thrust
+  double diameter = 0.1;       // m, > 0, propeller disc diameter (momentum-theory power)
+  double efficiency = 0.5;     // (0, 1], eta in P = T (V_a + v_i) / eta (thruster.hpp)
+  double wake_fraction = 0.0;  // [0, 1), w: advance speed V_a = (1 - w) u_axial (thruster.hpp)
+  // Which state the first-order lag acts on: the thrust itself, or the propeller shaft speed n
+  // with T = k_forward n^2 (n >= 0) or -k_reverse n^2 (n < 0), as Fossen's otter.py.
+  enum class Lag { thrust, shaft_speed };
+  Lag lag = Lag::thrust;
+  double k_forward = 0.0;  // N s^2/rad^2, > 0 when lag = shaft_speed
+  double k_reverse = 0.0;  // N s^2/rad^2, > 0 when lag = shaft_speed
 };
 
 struct ElectricalParams {
@@ -133,10 +140,13 @@ struct ManeuveringParams {
   //   Y = -1/2 rho Cd sum T(x) dx |v_r + x r| (v_r + x r),  N = same with the lever x,
   // over `strips` strips from x_aft to x_fore (B frame) with a draft varying linearly from
   // draft_aft to draft_fore. cd = 0 switches it off.
+  // cf_from_hull: the strips are instead the hull's own sections with their projected drafts
+  // at the floating equilibrium (the cross-flow integrand of the 6-DOF hull at rest).
   double cf_cd = 0.0;
   double cf_x_aft = 0.0, cf_x_fore = 0.0;
   double cf_draft_aft = 0.0, cf_draft_fore = 0.0;
   int cf_strips = 20;
+  bool cf_from_hull = false;
   bool munk_moment = true;  // keep (M_A22 - M_A11) u_r v_r in C_A (as HullCoefficients)
 };
 
