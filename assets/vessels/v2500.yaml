@@ -17,11 +17,12 @@
 #      elliptic-plate check 1/E(k) = 0.89)
 #   natural periods (undamped, uncoupled): heave 1.17 s, roll 1.37 s, pitch 1.11 s
 #   calm-water resistance 22.8 N at 1.0 m/s, 44.1 N at 1.4 m/s (the paper's mission speed),
-#   88.8 N at 2.0 m/s, 197.0 N at 3.0 m/s = top speed at full forward thrust (2 x 100 N cos 10°)
+#   88.8 N at 2.0 m/s, 197.0 N at 3.0 m/s = top speed at full forward thrust (2 x 100 N cos 10°, the toe-in
+#   when C_R was chosen; with 2° the top speed is 3.02 m/s)
 name: v2500
 description: >-
   V2500-like 2.5 m electric survey USV: hard-chine semi-displacement monohull, two stern
-  thrusters toed in by 10 deg and a bow tunnel thruster (assumed data; see the comments).
+  thrusters toed in by 2 deg and a bow tunnel thruster (assumed data; see the comments).
 length_oa: 2.5        # m, DESIGN.md §4.4
 beam: 1.0             # m, at the deck (DESIGN.md "about 1.0 m"); waterline beam 0.83 m
 draft: 0.201          # m, design draft from hullgen (displaced volume = m / rho at this draft)
@@ -89,16 +90,19 @@ hull:
     - {x: 1.2109375, dx: 0.078125, yz: [[0, 0.108639], [-0.126735, 0.030112], [-0.150815, -0.299021], [0.150815, -0.299021], [0.126735, 0.030112], [0, 0.108639]]}
 
 # Thruster ORDER everywhere: [stern_left (port, y < 0), stern_right (starboard), bow].
-# Stern pair at x = -1.1 m, y = -+0.30 m (DESIGN.md), toed in by 10 deg: each thrust line points
-# forward and inward (towards the centreline ahead), direction (cos 10°, +-sin 10°, 0). The
-# yaw arm of the pair is therefore y cos(a) - |x - x_G| sin(a) = 0.295 - 0.163 = 0.13 m, not the
-# mixer's y_ST cos(a) (the paper neglects the sin(a) terms).
+# Stern pair at x = -1.1 m, y = -+0.30 m (DESIGN.md), toed in by 2 deg: each thrust line points
+# forward and inward (towards the centreline ahead), direction (cos 2°, +-sin 2°, 0). The toe-in
+# is assumed: the paper gives no angle, but its mixer neglects sin(a), which holds for a pod
+# installation angle of a few degrees (sin 2° = 0.035). The yaw arm of each stern thruster is
+# y cos(a) - |x - x_G| sin(a) = 0.2998 - 0.0326 = 0.267 m against the mixer's y_ST cos(a) =
+# 0.300 m; the true (F_y, M_z) map of this layout degenerates at a = 8.3° (allocation.hpp,
+# tools/toe_in_sweep.py), so the angle must stay well below that.
 # Settling times 2 s (stern) and 1 s (bow) from the paper -> tau = T_s / 4.
 # Efficiency eta is an overall (propeller x motor x controller) figure, assumed.
 thrusters:
   - name: stern_left
     position: [-1.1, -0.30, 0.15]   # m; prop shaft 15 cm below the design waterline
-    direction: [0.984808, 0.173648, 0.0]
+    direction: [0.999391, 0.034899, 0.0]   # toe-in 2° (see above)
     max_thrust: 100.0                # N, DESIGN.md
     min_thrust: -60.0                # N, DESIGN.md (reverse)
     tau: 0.5                         # s, settling time 2 s
@@ -107,7 +111,7 @@ thrusters:
     efficiency: 0.35                 # assumed
   - name: stern_right
     position: [-1.1, 0.30, 0.15]
-    direction: [0.984808, -0.173648, 0.0]
+    direction: [0.999391, -0.034899, 0.0]
     max_thrust: 100.0
     min_thrust: -60.0
     tau: 0.5
@@ -169,4 +173,4 @@ reference_model:
                strips: 32}
 
 # Mixer geometry (paper eq. "control mixer") is derived from the thrusters when not given:
-# alpha = 10 deg, y_ST = 0.30 m, x_BT = 0.95 - (-0.1659) = 1.116 m.
+# alpha = 2 deg, y_ST = 0.30 m, x_BT = 0.95 - (-0.1659) = 1.116 m.

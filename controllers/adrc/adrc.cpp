@@ -21,14 +21,19 @@
 //          acts along the path normal, Fy cos(psi - psi_path).
 //
 // Each loop's output is clamped to the force the thrusters can give in that channel alone
-// (blocks::force_limits), and the ESO is fed the clamped value (Han 2009: the ESO must see
-// the control that was actually applied). The ESO update uses the newest measurement and
-// the control of the previous tick, then the control law uses the fresh estimates.
+// (blocks::force_limits). The ESO must see the control that was actually applied (Han
+// 2009): with a host of ABI 1.1 it is fed the realised generalised force (the thrusters'
+// actual thrusts after mixer, saturation and lag, recomposed by the host: fx_realised,
+// mz_realised, and fy_realised cos(psi - psi_path) for the lateral loop); with an older host,
+// or realised_forces: false, the loop's own clamped command of the previous tick. The ESO
+// update uses the newest measurement and that control, then the control law uses the fresh
+// estimates.
 //
 // Configuration (the scenario's controller.config map; every key optional):
 //
 //  key             default                 unit         meaning
 //  --------------  ----------------------  -----------  -----------------------------------
+//  realised_forces true                    -            ESOs use the host's realised forces
 //  surge.enabled   true                    -            false: Fx = 0
 //  surge.r0        0.3                     m/s^3        TD: rate limit of du_ref/dt changes
 //  surge.h0        controller period       s            TD filter factor
@@ -36,7 +41,7 @@
 //  surge.beta1     2 wo                    1/s          ESO gain (overrides wo)
 //  surge.beta2     wo^2 delta^(1-0.5)      (m/s)^.5/s^2 ESO gain (overrides wo)
 //  surge.delta     0.05                    m/s          fal linear zone
-//  surge.b0        1 / (1.1 m)             1/kg         control gain (10 % added mass)
+//  surge.b0        1 / (m + A11)           1/kg         control gain (rigid + added mass)
 //  surge.kp        1.0                     1/s          speed-loop bandwidth
 //  heading.enabled true                    -            false: Mz = 0
 //  heading.r0      0.2                     rad/s^2      TD: acceleration limit of the profile
@@ -46,7 +51,7 @@
 //  heading.beta2   3 wo^2 delta^0.5        rad^.5/s^2
 //  heading.beta3   wo^3 delta^0.75         rad^.75/s^3
 //  heading.delta   0.05                    rad          fal linear zone
-//  heading.b0      1 / (1.5 I_zz)          1/(kg m^2)   control gain (50 % added inertia)
+//  heading.b0      1 / (I_zz + A66)        1/(kg m^2)   control gain (rigid + added inertia)
 //  heading.c       1.0                     -            NLSEF damping factor
 //  heading.r1      0.3                     rad/s^2      NLSEF acceleration bound
 //  heading.h1      1.5                     s            NLSEF precision factor (~1/bandwidth)
@@ -58,14 +63,16 @@
 //  lateral.beta2   3 wo^2 delta^0.5        m^.5/s^2
 //  lateral.beta3   wo^3 delta^0.75         m^.75/s^3
 //  lateral.delta   0.05                    m            fal linear zone
-//  lateral.b0      1 / (1.8 m)             1/kg         control gain (80 % added mass in
-//                                                       sway: slender-body rho pi T^2 L)
+//  lateral.b0      1 / (m + A22)           1/kg         control gain (rigid + added mass)
 //  lateral.c       1.0                     -            NLSEF damping factor
 //  lateral.r1      0.05                    m/s^2        NLSEF acceleration bound
 //  lateral.h1      2.5                     s            NLSEF precision factor
 //
-// m and I_zz are the vessel constants the host passes (V2500: 180 kg, 100 kg m^2, so the
-// default b0 are 5.05e-3, 6.67e-3 and 3.09e-3). The default gains were chosen from the
+// m, I_zz (about the CG) and the added masses A11, A22, A66 (ABI 1.1) are the vessel
+// constants the host passes (V2500: 180 kg, 76.05 kg m^2; strip theory 24.4 kg, 110.6 kg,
+// 49.9 kg m^2, so the default b0 are 4.89e-3, 7.92e-3 and 3.44e-3). A 1.0 host passes no
+// added masses; the b0 then assume 10 % (surge), 80 % (sway, slender body rho pi T^2 L) and
+// 50 % (yaw) of the rigid-body values. The default gains were chosen from the
 // vessel's size and thruster limits (bandwidths well inside the 0.5 s stern / 0.25 s bow
 // thruster lags and the force limits), not tuned on the full simulator.
 //
@@ -220,6 +227,7 @@ class AdrcController {
  public:
   explicit AdrcController(std::string_view config_yaml) {
     Config cfg = Config::parse(config_yaml);
+    use_realised_ = cfg.flag("realised_forces", use_realised_);
     surge_gains_.read(cfg);
     heading_gains_.read(cfg, "heading", heading_defaults());
     lateral_gains_.read(cfg, "lateral", lateral_defaults());
@@ -235,6 +243,15 @@ class AdrcController {
                                        " s to " + std::to_string(in.period) + " s without reset");
     }
     const double dpsi_path = in.psi - in.path_heading;
+    // The control that acted until now: the realised forces when the host gives them.
+    if (use_realised_ && usvsim::blocks::has_realised_forces(in)) {
+      fx_applied_ = in.fx_realised;
+      heading_.set_applied(in.mz_realised);
+      lateral_.set_applied(in.fy_realised * std::cos(dpsi_path));
+      realised_ = true;
+    } else {
+      realised_ = false;
+    }
 
     // Surge: first-order ADRC on speed.
     double fx = 0.0;
@@ -245,19 +262,19 @@ class AdrcController {
       fx =
           usvsim::blocks::clamp((u0 - surge_eso_.z2()) / surge_b0_, limits_.fx_min, limits_.fx_max);
     }
-    fx_applied_ = fx;
+    if (!realised_) fx_applied_ = fx;
 
     // Heading: second-order ADRC on the unwrapped heading.
     const double psi_c = psi_unwrap_.update(in.psi);
     double mz = heading_.update(in.psi_ref, psi_c, true, -limits_.mz_max, limits_.mz_max);
     if (!heading_gains_.enabled) mz = 0.0;
-    heading_.set_applied(mz);
+    if (!realised_) heading_.set_applied(mz);
 
     // Lateral: second-order ADRC on the cross-track error, force along the path normal.
     double f_path = lateral_.update(in.lateral_ref, in.xte, false, limits_.fy_min, limits_.fy_max);
     if (!lateral_gains_.enabled) f_path = 0.0;
     const double fy = usvsim::blocks::project_lateral_force(f_path, in.psi, in.path_heading).fy;
-    lateral_.set_applied(fy * std::cos(dpsi_path));
+    if (!realised_) lateral_.set_applied(fy * std::cos(dpsi_path));
 
     out.flags = USVSIM_OUT_FORCES;
     out.fx = fx;
@@ -290,8 +307,12 @@ class AdrcController {
     h_ = in.period;
     const double m = in.vessel.mass;
     const double izz = in.vessel.inertia_zz;
+    const usvsim::blocks::AddedMass am = usvsim::blocks::added_mass(in.vessel);
+    const double m11 = am.known ? m + am.surge : 1.1 * m;
+    const double m22 = am.known ? m + am.sway : 1.8 * m;
+    const double m66 = am.known ? izz + am.yaw : 1.5 * izz;
 
-    surge_b0_ = std::isnan(surge_gains_.b0) ? 1.0 / (1.1 * m) : surge_gains_.b0;
+    surge_b0_ = std::isnan(surge_gains_.b0) ? 1.0 / m11 : surge_gains_.b0;
     auto sp = usvsim::blocks::Eso2Params::from_bandwidth(surge_gains_.wo, surge_b0_,
                                                          surge_gains_.delta, h_);
     if (!std::isnan(surge_gains_.beta1)) sp.beta1 = surge_gains_.beta1;
@@ -300,8 +321,8 @@ class AdrcController {
     surge_eso_ = usvsim::blocks::ExtendedStateObserver2(sp);
     surge_td_ = usvsim::blocks::TrackingDifferentiator(
         surge_gains_.r0, std::isnan(surge_gains_.h0) ? h_ : surge_gains_.h0, h_);
-    heading_.configure(heading_gains_, h_, 1.0 / (1.5 * izz), "heading");
-    lateral_.configure(lateral_gains_, h_, 1.0 / (1.8 * m), "lateral");
+    heading_.configure(heading_gains_, h_, 1.0 / m66, "heading");
+    lateral_.configure(lateral_gains_, h_, 1.0 / m22, "lateral");
 
     // Initial state: every TD at the measurement (a smooth start from where the vessel is),
     // every ESO at the measured output and its measured rate.
@@ -315,6 +336,8 @@ class AdrcController {
     started_ = true;
   }
 
+  bool use_realised_ = true;
+  bool realised_ = false;  // this tick's ESOs were fed the realised forces
   SurgeGains surge_gains_;
   SecondOrderGains heading_gains_;
   SecondOrderGains lateral_gains_;

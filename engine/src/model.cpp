@@ -135,10 +135,24 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
 
   // Allocation geometry from the vessel's thruster layout.
   m->mixer = MixerParams{m->vessel.mixer.alpha, m->vessel.mixer.x_bt, m->vessel.mixer.y_st};
+  for (const auto& t : m->vessel.thrusters) {
+    ThrusterAxis a;
+    a.x = t.position_B.x() - m->vessel.r_cg_B.x();
+    a.y = t.position_B.y() - m->vessel.r_cg_B.y();
+    // Horizontal part of the unit direction: what acts in surge, sway and yaw.
+    a.dx = t.direction_B.x();
+    a.dy = t.direction_B.y();
+    a.min = t.min_thrust;
+    a.max = t.max_thrust;
+    m->thruster_axes.push_back(a);
+  }
+  for (size_t i = 0; i < 3 && i < m->thruster_axes.size(); ++i) {
+    m->exact_mixer.thrusters[i] = m->thruster_axes[i];
+  }
+  m->exact_mixer.weights = spec.allocation.weights;
   m->delay.enabled = spec.allocation.delay_compensation;
   m->delay.tau_d = spec.allocation.tau_d;
-  m->delay.r0 = spec.allocation.td_r0;
-  m->delay.h = spec.simulation.controller_period;
+  m->delay.lead_ratio = spec.allocation.lead_ratio;
 
   const size_t n_thr = m->vessel.thrusters.size();
   if (n_thr > USVSIM_MAX_THRUSTERS) {
@@ -147,13 +161,13 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
                                 std::to_string(USVSIM_MAX_THRUSTERS)));
   }
   if (spec.controller) {
-    if (spec.allocation.mixer == "paper" && n_thr != 3 && diags.empty()) {
-      diags.push_back(at(
-          spec.controller->where,
-          "allocation.mixer: the paper's mixer needs 3 thrusters [stern left, stern right, bow]; "
-          "vessel " +
-              spec.vessel.string() + " has " + std::to_string(n_thr) +
-              " (use mixer: none with a plugin that returns thrusts)"));
+    if (spec.allocation.mixer != MixerChoice::None && n_thr != 3 && diags.empty()) {
+      diags.push_back(at(spec.controller->where,
+                         std::string("allocation.mixer: the ") +
+                             (spec.allocation.mixer == MixerChoice::Exact ? "exact" : "paper's") +
+                             " mixer needs 3 thrusters [stern left, stern right, bow]; vessel " +
+                             spec.vessel.string() + " has " + std::to_string(n_thr) +
+                             " (use mixer: none with a plugin that returns thrusts)"));
     }
     try {
       (void)find_plugin(spec.controller->plugin);

@@ -195,13 +195,22 @@ void read_controller(MapReader m, std::optional<ControllerSpec>& out) {
 }
 
 void read_allocation(MapReader m, AllocationSpec& a) {
-  a.mixer = m.choice("mixer", a.mixer, {"paper", "none"});
+  const char* names[] = {"paper", "exact", "none"};
+  const std::string mixer =
+      m.choice("mixer", names[static_cast<int>(a.mixer)], {"paper", "exact", "none"});
+  a.mixer = mixer == "exact"  ? MixerChoice::Exact
+            : mixer == "none" ? MixerChoice::None
+                              : MixerChoice::Paper;
   a.delay_compensation = m.boolean("delay_compensation", a.delay_compensation);
   if (m.has("tau_d")) {
     auto v = m.number_list("tau_d", 3, Range::closed(0.0, 5.0, "s"), false);
     if (v.size() == 3) a.tau_d = {v[0], v[1], v[2]};
   }
-  a.td_r0 = m.number("td_r0", a.td_r0, Range::positive("1/s^2"));
+  a.lead_ratio = m.number("lead_ratio", a.lead_ratio, Range::closed(1.0, 10.0, "-"));
+  if (m.has("weights")) {
+    auto v = m.number_list("weights", 3, Range::positive("1/N, 1/N, 1/(N m)"), false);
+    if (v.size() == 3) a.weights = {v[0], v[1], v[2]};
+  }
   m.finish();
 }
 

@@ -97,6 +97,7 @@ struct Simulation::Impl {
   double duration = 0.0, dt = 0.01;
   int64_t tick = 0, ctrl_every = 5, tel_every = 5;
   bool done = false, failed = false, completed = false, finished_called = false;
+  bool mixes_forces = false;  // allocation.mixer is paper or exact
   bool tel_thrusters = true, tel_control = true, tel_env = true;
   std::string reason;
   double completion_time = 0.0;
@@ -154,13 +155,16 @@ struct Simulation::Impl {
       guidance = std::make_unique<L1Guidance>(model->route->path, model->mission_speed, model->l1);
       plugin = ControllerPlugin::load(spec.controller->plugin, spec.controller->config_yaml);
       plugin->reset(hydro::stream_seed(spec.seed, "controller"));
-      if (spec.allocation.mixer == "paper") {
-        allocator = std::make_unique<Allocator>(model->mixer, model->delay,
-                                                spec.simulation.controller_period);
-      } else if (model->delay.enabled && n_thr == 3) {
-        allocator = std::make_unique<Allocator>(model->mixer, model->delay,
-                                                spec.simulation.controller_period);
+      // One allocator: the chosen mixer and the compensator; with mixer: none it only
+      // compensates a plugin's direct thruster commands.
+      const bool mixes = spec.allocation.mixer != MixerChoice::None;
+      if (n_thr == 3 && (mixes || model->delay.enabled)) {
+        const MixerKind kind =
+            spec.allocation.mixer == MixerChoice::Exact ? MixerKind::Exact : MixerKind::Paper;
+        allocator = std::make_unique<Allocator>(kind, model->mixer, model->exact_mixer,
+                                                model->delay, spec.simulation.controller_period);
       }
+      mixes_forces = mixes;
       fill_constants();
     }
     if (!opt.out_dir.empty()) {
@@ -177,7 +181,11 @@ struct Simulation::Impl {
     c.n_thrusters =
         static_cast<uint32_t>(std::min<size_t>(v.thrusters.size(), USVSIM_MAX_THRUSTERS));
     c.mass = v.mass;
-    c.inertia_zz = v.inertia_cg_B(2, 2);
+    c.inertia_zz = v.inertia_cg_B(2, 2);  // about the CG, as controller_abi.h documents
+    c.x_cg = v.r_cg_B.x();
+    c.added_mass_surge = v.hydrostatics.added_mass[0];
+    c.added_mass_sway = v.hydrostatics.added_mass[1];
+    c.added_inertia_yaw = v.hydrostatics.added_mass[5];
     c.length = v.length_oa;
     c.x_bow_thruster = model->mixer.x_bt;
     c.y_stern_thruster = model->mixer.y_st;
@@ -229,6 +237,17 @@ struct Simulation::Impl {
     in.path_curvature = g.track.curvature;
     in.along_track = g.track.s;
     in.path_length = model->route->path.length();
+    // ABI 1.1: what the thrusters deliver now (after mixer, compensator, saturation and lag).
+    const auto& bank = world->thrusters();
+    const size_t n_real = std::min<size_t>(cmd.size(), USVSIM_MAX_THRUSTERS);
+    for (size_t i = 0; i < n_real; ++i) in.thrust_realised[i] = bank.thrust(i);
+    const auto w = recompose_exact(model->thruster_axes,
+                                   std::span<const double>(in.thrust_realised, n_real));
+    in.n_realised = static_cast<uint32_t>(n_real);
+    in.fx_realised = w[0];
+    in.fy_realised = w[1];
+    in.mz_realised = w[2];
+    in.input_flags = USVSIM_IN_REALISED;
     plugin->step(in, out);  // throws PluginError on error or non-finite output
     if (diag_names.empty() && out.n_diagnostics > 0) {
       for (uint32_t i = 0; i < out.n_diagnostics && i < USVSIM_MAX_DIAGNOSTICS; ++i) {
@@ -252,7 +271,7 @@ struct Simulation::Impl {
       fx = out.fx;
       fy = out.fy;
       mz = out.mz;
-      if (allocator) {
+      if (allocator && mixes_forces) {
         const auto th = allocator->allocate(fx, fy, mz);
         for (size_t i = 0; i < 3 && i < cmd.size(); ++i) cmd[i] = th[i];
       }

@@ -107,11 +107,17 @@ struct ControllerSpec {
   Diagnostic where;         // file, line and column of the `controller` section
 };
 
+// allocation.mixer: paper (the study's small-angle mixer), exact (weighted least squares with
+// bounds on the asset's real thruster geometry), none (the plugin returns thrusts).
+enum class MixerChoice { Paper, Exact, None };
+
 struct AllocationSpec {
-  std::string mixer = "paper";                  // paper | none (plugin gives thrusts directly)
-  bool delay_compensation = true;               // Gamma_bar = Gamma + tau_d Gamma_dot
+  MixerChoice mixer = MixerChoice::Paper;       // paper | exact | none (allocation.hpp)
+  bool delay_compensation = true;               // filtered lead (1 + tau_d s) / (1 + tau_d s / N)
   std::array<double, 3> tau_d{0.5, 0.5, 0.25};  // s, per thruster [stern L, stern R, bow]
-  double td_r0 = 2000.0;                        // tracking-differentiator speed for Gamma_dot
+  double lead_ratio = 1.5;  // N >= 1: the compensator's high-frequency (noise) gain
+  // exact mixer priority weights W = diag(w_x, w_y, w_m) in 1/N, 1/N, 1/(N m)
+  std::array<double, 3> weights{1.0, 10.0, 30.0};
 };
 
 struct ThrustCommand {

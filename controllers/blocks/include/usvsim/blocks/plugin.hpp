@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -53,12 +54,47 @@ inline void require_finite(double v, const char* field) {
   if (!std::isfinite(v)) throw InputError(std::string("input field '") + field + "' is not finite");
 }
 
-// Checks the parts of the input every controller here relies on.
+// Sizes of the ABI 1.0 structs: the prefix every host fills (1.1 appended fields, see
+// controller_abi.h).
+inline constexpr size_t kInputSize_1_0 = offsetof(usvsim_controller_input, input_flags);
+inline constexpr size_t kVesselSize_1_0 = offsetof(usvsim_vessel_constants, x_cg);
+
+// True when the host's struct (which starts with its size) holds `Member` entirely.
+template <class Struct, class Field>
+[[nodiscard]] bool has_field(const Struct& s, const Field& member) noexcept {
+  const auto* base = reinterpret_cast<const unsigned char*>(&s);
+  const auto* f = reinterpret_cast<const unsigned char*>(&member);
+  return s.struct_size >= static_cast<size_t>(f - base) + sizeof(Field);
+}
+
+// The realised generalised force (ABI 1.1) when the host provides it.
+[[nodiscard]] inline bool has_realised_forces(const usvsim_controller_input& in) noexcept {
+  return has_field(in, in.mz_realised) && (in.input_flags & USVSIM_IN_REALISED) != 0u;
+}
+
+// Added mass / inertia of the vessel constants (ABI 1.1), 0 when the host is older.
+struct AddedMass {
+  double surge = 0.0, sway = 0.0, yaw = 0.0;  // kg, kg, kg m^2 (A11, A22, A66 about the CG)
+  bool known = false;                         // false: a 1.0 host, or the host gave zeros
+};
+[[nodiscard]] inline AddedMass added_mass(const usvsim_vessel_constants& v) noexcept {
+  AddedMass a;
+  if (!has_field(v, v.added_inertia_yaw)) return a;
+  a.surge = v.added_mass_surge;
+  a.sway = v.added_mass_sway;
+  a.yaw = v.added_inertia_yaw;
+  a.known = a.surge > 0.0 && a.sway > 0.0 && a.yaw > 0.0 && std::isfinite(a.surge) &&
+            std::isfinite(a.sway) && std::isfinite(a.yaw);
+  return a;
+}
+
+// Checks the parts of the input every controller here relies on. A 1.0 host's input (the
+// prefix without the 1.1 fields) is accepted.
 inline void check_input(const usvsim_controller_input& in) {
-  if (in.struct_size < sizeof(usvsim_controller_input)) {
+  if (in.struct_size < kInputSize_1_0) {
     throw InputError("input struct has " + std::to_string(in.struct_size) +
-                     " bytes, this plugin needs " +
-                     std::to_string(sizeof(usvsim_controller_input)));
+                     " bytes, this plugin needs at least " + std::to_string(kInputSize_1_0) +
+                     " (ABI 1.0)");
   }
   if (!(in.period > 0.0) || !std::isfinite(in.period)) {
     throw InputError("input field 'period' must be a finite number > 0");
@@ -97,7 +133,7 @@ struct ForceLimits {
 };
 
 inline ForceLimits force_limits(const usvsim_vessel_constants& v) {
-  if (v.struct_size < sizeof(usvsim_vessel_constants)) {
+  if (v.struct_size < kVesselSize_1_0) {
     throw InputError("vessel constants struct has " + std::to_string(v.struct_size) + " bytes");
   }
   if (v.n_thrusters < 2 || v.n_thrusters > USVSIM_MAX_THRUSTERS) {
