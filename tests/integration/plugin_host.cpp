@@ -14,6 +14,15 @@
 #include <string>
 
 #include "usvsim/allocation.hpp"
+#include "usvsim/model.hpp"
+#include "usvsim/scenario.hpp"
+#include "usvsim/simulation.hpp"
+#include "usvsim/vessel_asset.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace {
 
@@ -120,16 +129,16 @@ TEST_F(PluginHost, RejectsAnotherAbiMajorVersion) {
   const std::string e = load_error(path);
   EXPECT_CONTAINS(e, path);
   EXPECT_CONTAINS(e, "built for controller ABI 99.0");
-  EXPECT_CONTAINS(e, "this host implements ABI 1.0");
+  EXPECT_CONTAINS(e, "this host implements ABI 1.1");
 }
 
 TEST_F(PluginHost, RejectsAShortDescriptor) {
   const std::string path = kTestPluginDir + "/usvsim_controller_test_short.so";
   const std::string e = load_error(path);
   EXPECT_CONTAINS(e, path);
-  EXPECT_CONTAINS(e, "(ABI 1.0) declares a descriptor of 16 bytes");
+  EXPECT_CONTAINS(e, "(ABI 1.1) declares a descriptor of 16 bytes");
   EXPECT_CONTAINS(e,
-                  std::to_string(sizeof(usvsim_controller_descriptor)) + " bytes of host ABI 1.0");
+                  std::to_string(sizeof(usvsim_controller_descriptor)) + " bytes of host ABI 1.1");
 }
 
 TEST_F(PluginHost, ReportsTheMessageOfAFailingCreate) {
@@ -177,6 +186,118 @@ TEST_F(PluginHost, UnknownConfigKeyFailsCreateNamingTheKey) {
                   "unknown key 'laterall.kp' (valid sections: surge, heading, lateral)");
 }
 
+// ABI 1.1 appended fields; a plugin built against 1.0 (a frozen copy of the 1.0 structs in
+// tests/plugins/test_plugin_abi10.c) loads and reads every 1.0 field at its 1.0 offset.
+TEST_F(PluginHost, AnAbi10PluginStillLoadsAndReadsItsFields) {
+  auto plugin =
+      usvsim::ControllerPlugin::load(kTestPluginDir + "/usvsim_controller_test_abi10.so", "{}");
+  EXPECT_EQ(plugin->abi_version(), (1u << 16u) | 0u);
+  EXPECT_EQ(usvsim::abi_version_string(plugin->abi_version()), "1.0");
+  EXPECT_EQ(usvsim::abi_version_string(USVSIM_CONTROLLER_ABI_VERSION), "1.1");
+  plugin->reset(1);
+  auto in = make_input(0, 0.05);
+  in.path_length = 300.0;
+  usvsim_controller_output out{};
+  plugin->step(in, out);
+  EXPECT_EQ(out.fx, 180.0);          // vessel.mass
+  EXPECT_EQ(out.fy, 1.4);            // u_ref
+  EXPECT_EQ(out.mz, 25.0 + 300.0);   // vessel.thrust_max[2] + path_length
+  ASSERT_EQ(out.n_diagnostics, 2u);  // the host passed its longer 1.1 structs
+  EXPECT_EQ(out.diag[0].value, static_cast<double>(sizeof(usvsim_controller_input)));
+  EXPECT_EQ(out.diag[1].value, static_cast<double>(sizeof(usvsim_vessel_constants)));
+  // The 1.1 fields lie after everything a 1.0 plugin reads.
+  EXPECT_GE(offsetof(usvsim_controller_input, input_flags),
+            offsetof(usvsim_controller_input, vessel) + offsetof(usvsim_vessel_constants, x_cg));
+}
+
+// The realised generalised force the host passes (ABI 1.1) is the recomposition of the
+// thrusters' actual thrusts on the real geometry, computed here independently from the
+// vessel asset, over a run with lags and saturation.
+TEST_F(PluginHost, ATestPluginSeesTheRealisedForceOfTheActualThrusts) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(USVSIM_TEST_TMP) / "realised";
+  fs::create_directories(dir);
+  const fs::path scen = dir / "realised.yaml";
+  {
+    std::ofstream f(scen);
+    f << "base: " << USVSIM_SOURCE_DIR << "/scenarios/paper/calm.yaml\n"
+      << "simulation: {duration: 30, stop_at_path_end: false}\n"
+      << "controller: {plugin: " << kTestPluginDir << "/usvsim_controller_test_realised.so}\n"
+      << "allocation: {mixer: exact, delay_compensation: true}\n"
+      << "output: {telemetry_rate: 20}\n";  // one row per controller tick (20 Hz)
+  }
+  const auto model = usvsim::compile(usvsim::load_scenario(scen));
+  usvsim::RunOptions ro;
+  ro.out_dir = dir / "out";
+  const auto r = usvsim::run(model, ro);
+  ASSERT_FALSE(r.failed) << r.failure_reason;
+
+  // Geometry from the asset: positions relative to the CG, horizontal directions.
+  const auto v = usvsim::load_vessel(fs::path(USVSIM_SOURCE_DIR) / "assets/vessels/v2500.yaml");
+  ASSERT_EQ(v.thrusters.size(), 3u);
+
+  std::ifstream tel(ro.out_dir / "telemetry.csv");
+  std::string line;
+  std::getline(tel, line);
+  std::vector<std::string> cols;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cols.push_back(c);
+  }
+  auto col = [&](const std::string& name) {
+    for (size_t i = 0; i < cols.size(); ++i) {
+      if (cols[i] == name) return i;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return size_t{0};
+  };
+  const size_t c_thr[3] = {col("thrust_stern_left[N]"), col("thrust_stern_right[N]"),
+                           col("thrust_bow[N]")};
+  const size_t c_fx = col("fx_real[-]"), c_fy = col("fy_real[-]"), c_mz = col("mz_real[-]");
+  const size_t c_flags = col("flags[-]"), c_n = col("n_realised[-]"), c_t0 = col("thr0[-]");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(tel, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) row.push_back(std::stod(c));
+    rows.push_back(std::move(row));
+  }
+  ASSERT_GT(rows.size(), 500u);
+  // Row j (after tick 5 j) shows the diagnostics of the controller tick 5 (j - 1), which saw
+  // the thrusts of row j - 1.
+  double max_fx = 0.0, max_mz = 0.0, max_thr = 0.0;
+  for (size_t j = 1; j < rows.size(); ++j) {
+    const auto& prev = rows[j - 1];
+    const auto& now = rows[j];
+    double fx = 0.0, fy = 0.0, mz = 0.0;
+    for (size_t i = 0; i < 3; ++i) {
+      const double t = prev[c_thr[i]];
+      const auto& th = v.thrusters[i];
+      const double x = th.position_B.x() - v.r_cg_B.x();
+      const double y = th.position_B.y() - v.r_cg_B.y();
+      fx += t * th.direction_B.x();
+      fy += t * th.direction_B.y();
+      mz += x * t * th.direction_B.y() - y * t * th.direction_B.x();
+    }
+    EXPECT_EQ(now[c_flags], static_cast<double>(USVSIM_IN_REALISED));
+    EXPECT_EQ(now[c_n], 3.0);
+    // The CSV holds 9 significant digits: 1e-6 of forces of O(100 N) is the rounding.
+    EXPECT_NEAR(now[c_t0], prev[c_thr[0]], 1e-6 * (1.0 + std::abs(prev[c_thr[0]])));
+    EXPECT_NEAR(now[c_fx], fx, 1e-5);
+    EXPECT_NEAR(now[c_fy], fy, 1e-5);
+    EXPECT_NEAR(now[c_mz], mz, 1e-5);
+    max_fx = std::max(max_fx, std::abs(fx));
+    max_mz = std::max(max_mz, std::abs(mz));
+    max_thr = std::max(max_thr, std::abs(prev[c_thr[2]]));
+  }
+  // The run exercised the thrusters: large forces, and the bow thruster near its limit.
+  EXPECT_GT(max_fx, 150.0);
+  EXPECT_GT(max_mz, 10.0);
+  EXPECT_GT(max_thr, 20.0);
+}
+
 TEST_F(PluginHost, NotFoundListsTheSearchPath) {
   const std::string e = load_error("no_such_controller");
   EXPECT_CONTAINS(e, "controller plugin 'no_such_controller' not found");
@@ -207,7 +328,8 @@ LoopResult run_loop(const std::string& plugin_name, bool delay_compensation) {
   usvsim::DelayCompensatorParams dp;
   dp.enabled = delay_compensation;
   const double period = 0.05;
-  usvsim::Allocator alloc({vc.alpha_stern, vc.x_bow_thruster, vc.y_stern_thruster}, dp, period);
+  usvsim::Allocator alloc(usvsim::MixerParams{vc.alpha_stern, vc.x_bow_thruster, vc.y_stern_thruster},
+                          dp, period);
   const double m11 = 198.0, m22 = 324.0, m66 = 150.0;
   double x = 0.0, y = 4.0, psi = 30.0 * std::numbers::pi / 180.0;  // 4 m east, heading NE
   double u = 0.0, v = 0.0, r = 0.0;

@@ -4,6 +4,8 @@
 #   usvsim_controller_test_short        declares a descriptor shorter than the host's
 #   usvsim_controller_test_create_fails create() fails with its own message
 #   usvsim_controller_test_nan          returns NaN (fy; thrust[1] with {mode: thrust})
+#   usvsim_controller_test_abi10        built against a frozen copy of the ABI 1.0 structs
+#   usvsim_controller_test_realised     ABI 1.1: echoes the realised forces it is given
 # Written in C: they also prove that controller_abi.h is valid C.
 set(_usvsim_test_plugin_dir ${PROJECT_BINARY_DIR}/tests/plugins)
 foreach(_kind abi99 short create_fails nan)
@@ -15,6 +17,17 @@ foreach(_kind abi99 short create_fails nan)
   target_compile_definitions(${_tgt} PRIVATE TEST_PLUGIN_${_KIND}=1 TEST_PLUGIN_NAME="test_${_kind}")
   target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize)
+  if(TARGET integration_plugin_host)
+    add_dependencies(integration_plugin_host ${_tgt})
+  endif()
+endforeach()
+foreach(_kind abi10 realised)
+  set(_tgt usvsim_controller_test_${_kind})
+  add_library(${_tgt} MODULE test_plugin_${_kind}.c)
+  set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
+    C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
+  target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize m)
   if(TARGET integration_plugin_host)
     add_dependencies(integration_plugin_host ${_tgt})
   endif()

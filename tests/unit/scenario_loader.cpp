@@ -196,6 +196,19 @@ TEST_F(ScenarioLoader, ControllerConfigNotAMap) {
 TEST_F(ScenarioLoader, TauDWrongLength) {
   expect_error(valid("allocation:\n  tau_d: [0.5, 0.5]\n"), 8, "allocation.tau_d", "3 numbers");
 }
+TEST_F(ScenarioLoader, UnknownMixer) {
+  expect_error(valid("allocation:\n  mixer: optimal\n"), 8, "allocation.mixer", "exact");
+}
+TEST_F(ScenarioLoader, MixerAndCompensatorKeys) {
+  const auto spec = usvsim::load_scenario(
+      write("mix.yaml", valid("allocation:\n  mixer: exact\n  delay_compensation: false\n"
+                              "  lead_ratio: 1.2\n  weights: [1, 50, 150]\n")));
+  EXPECT_EQ(spec.allocation.mixer, usvsim::MixerChoice::Exact);
+  EXPECT_FALSE(spec.allocation.delay_compensation);
+  EXPECT_EQ(spec.allocation.lead_ratio, 1.2);
+  EXPECT_EQ(spec.allocation.weights[1], 50.0);
+  expect_error(valid("allocation:\n  lead_ratio: 0.5\n"), 8, "allocation.lead_ratio");
+}
 TEST_F(ScenarioLoader, UnknownChannel) {
   expect_error(valid("output:\n  channels: [pose, colours]\n"), 8, "output.channels[1]");
 }

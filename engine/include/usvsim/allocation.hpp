@@ -54,10 +54,13 @@
 // bounded-variable least-squares method and has no failure modes. Sub-problems whose
 // reduced normal matrix is singular are skipped (a minimiser on a face of lower dimension
 // has the same objective). When the demand cannot be met, the weights set the priority:
-// the default W = diag(1 /N, 10 /N, 30 /(N m)) makes a newton of sway or a third of a
-// newton-metre of yaw moment cost as much as 10 N of surge, so the allocator first keeps
-// M_z (the heading loop) and F_y (the lateral loop) and gives up surge force; a vessel that
-// slows down briefly keeps its heading, one whose heading is lost leaves the path.
+// the default W = diag(1 /N, 100 /N, 300 /(N m)) makes a newton of sway or a third of a
+// newton-metre of yaw moment cost as much as 100 N of surge (in the residual; squared in the
+// cost), close to a strict priority: the allocator first keeps M_z (the heading loop), then
+// F_y (the lateral loop; a newton-metre of yaw weighs three newtons of sway, about the stern
+// pair's yaw arm of 0.3 m per newton), and gives up surge force; a vessel that slows down
+// briefly keeps its heading, one whose heading is lost leaves the path. The weights are
+// scenario keys (allocation.weights).
 //
 // ---- delay compensator ----------------------------------------------------------------
 // The paper (after Zou et al. 2018) writes Gamma_bar = Gamma + tau_d Gamma_dot with
@@ -109,7 +112,7 @@ struct ThrusterAxis {
 
 struct ExactMixerParams {
   std::array<ThrusterAxis, 3> thrusters{};      // [F_SL, F_SR, F_B]
-  std::array<double, 3> weights{1.0, 10.0, 30.0};  // 1/N, 1/N, 1/(N m): W = diag(w_x, w_y, w_m)
+  std::array<double, 3> weights{1.0, 100.0, 300.0};  // 1/N, 1/N, 1/(N m): W = diag(w_x, w_y, w_m)
 };
 
 struct DelayCompensatorParams {

@@ -117,7 +117,7 @@ struct AllocationSpec {
   std::array<double, 3> tau_d{0.5, 0.5, 0.25};  // s, per thruster [stern L, stern R, bow]
   double lead_ratio = 1.5;  // N >= 1: the compensator's high-frequency (noise) gain
   // exact mixer priority weights W = diag(w_x, w_y, w_m) in 1/N, 1/N, 1/(N m)
-  std::array<double, 3> weights{1.0, 10.0, 30.0};
+  std::array<double, 3> weights{1.0, 100.0, 300.0};
 };
 
 struct ThrustCommand {
