@@ -1,17 +1,37 @@
 #!/usr/bin/python3
 """Run the paper's calm and current cases for ADRC and PID with the paper / exact mixer and
 the delay compensator on / off (with the gains in scenarios/paper/controllers/), and print
-one line per run from summary.json: RMS XTE, battery, the stern thrusters' at-limit fraction
-(the larger of the two) and the bow thruster's.
+one line per run: RMS XTE and battery from summary.json, its saturation fractions (stern: the
+larger of the two; bow), and the fraction of time a stern / the bow thruster command is at
+or beyond its limit (from telemetry.csv, whole run).
 
   /usr/bin/python3 tools/allocation_matrix.py [--usvsim build/bin/usvsim] [--root .]
       [--seeds 1] [--mixers paper,exact] [--cases calm,current]
 """
 import argparse
+import csv
 import json
 import os
 import subprocess
 import tempfile
+
+
+def at_limit(telemetry):
+    """Fractions of telemetry rows with a stern (either) / the bow thruster command at or
+    beyond its limit (within 0.5 N: V2500 limits 100 / -60 N stern, +-25 N bow). The
+    summary's saturation_fraction counts only commands the thruster clamp changed, so a
+    mixer that returns exactly the limit shows 0 there."""
+    with open(telemetry) as f:
+        rows = list(csv.reader(f))
+    head, data = rows[0], rows[1:]
+    il = head.index("thrust_cmd_stern_left[N]")
+    ir = head.index("thrust_cmd_stern_right[N]")
+    ib = head.index("thrust_cmd_bow[N]")
+    n = len(data)
+    st = sum(1 for r in data if any(float(r[i]) >= 99.5 or float(r[i]) <= -59.5
+                                    for i in (il, ir)))
+    bw = sum(1 for r in data if abs(float(r[ib])) >= 24.5)
+    return st / max(n, 1), bw / max(n, 1)
 
 
 def main():
@@ -26,7 +46,8 @@ def main():
     a = ap.parse_args()
     root = os.path.abspath(a.root)
     tmp = tempfile.mkdtemp(prefix="usvsim_alloc_")
-    print("case     ctrl mixer dc seed  rms_xte[m] battery[Ah] stern_sat bow_sat")
+    print("case     ctrl mixer dc seed  rms_xte[m] battery[Ah] stern_sat bow_sat "
+          "stern@lim bow@lim")
     for case in a.cases.split(","):
         for ctrl in a.controllers.split(","):
             for mixer in a.mixers.split(","):
@@ -34,12 +55,8 @@ def main():
                     for seed in a.seeds.split(","):
                         name = f"{case}_{ctrl}_{mixer}_dc{dc}_s{seed}"
                         scen = os.path.join(tmp, name + ".yaml")
-                        lines = [f"base: {root}/scenarios/paper/{case}.yaml"]
-                        # The controller file last: as in a suite, it overlays the case.
-                        lines.append(f"controller: null")
-                        with open(scen, "w") as f:
-                            f.write("\n".join(lines) + "\n")
-                        # Build the scenario as case + controller overlay + allocation.
+                        # The case, then the controller fragment (as a suite overlays it),
+                        # then the allocation under test.
                         with open(scen, "w") as f:
                             f.write(f"base: {root}/scenarios/paper/{case}.yaml\n")
                             ctrl_file = f"{root}/scenarios/paper/controllers/{ctrl}.yaml"
@@ -57,9 +74,11 @@ def main():
                             continue
                         s = json.load(open(os.path.join(out, "summary.json")))
                         sat = s["saturation_fraction"]
+                        at = at_limit(os.path.join(out, "telemetry.csv"))
                         print(f"{case:8s} {ctrl:4s} {mixer:5s} {dc:2s} {seed:4s} "
                               f"{s['rms_xte_m']:10.4f} {s['battery_Ah']:11.4f} "
-                              f"{max(sat[0], sat[1]):9.3f} {sat[2]:7.3f}")
+                              f"{max(sat[0], sat[1]):9.3f} {sat[2]:7.3f} "
+                              f"{at[0]:10.3f} {at[1]:8.3f}")
 
 
 if __name__ == "__main__":

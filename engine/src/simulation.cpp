@@ -241,8 +241,8 @@ struct Simulation::Impl {
     const auto& bank = world->thrusters();
     const size_t n_real = std::min<size_t>(cmd.size(), USVSIM_MAX_THRUSTERS);
     for (size_t i = 0; i < n_real; ++i) in.thrust_realised[i] = bank.thrust(i);
-    const auto w = recompose_exact(model->thruster_axes,
-                                   std::span<const double>(in.thrust_realised, n_real));
+    const auto w =
+        recompose_exact(model->thruster_axes, std::span<const double>(in.thrust_realised, n_real));
     in.n_realised = static_cast<uint32_t>(n_real);
     in.fx_realised = w[0];
     in.fy_realised = w[1];

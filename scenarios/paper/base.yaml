@@ -26,9 +26,14 @@ mission:
   turning_radius: auto
 guidance:
   law: l1
+# Allocation: the paper's small-angle mixer (mixer: exact allocates on the real thruster
+# geometry, allocation.hpp) and its delay compensator with the paper's tau_d, as a filtered
+# lead of noise gain lead_ratio. delay_compensation is left to the controller fragments
+# (controllers/*.yaml may set allocation.delay_compensation; default true), so that it is
+# per controller in a suite.
 allocation:
   mixer: paper
-  delay_compensation: true
   tau_d: [0.5, 0.5, 0.25]   # s, paper
+  lead_ratio: 1.5
 output:
   telemetry_rate: 10

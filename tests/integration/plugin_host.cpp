@@ -328,8 +328,8 @@ LoopResult run_loop(const std::string& plugin_name, bool delay_compensation) {
   usvsim::DelayCompensatorParams dp;
   dp.enabled = delay_compensation;
   const double period = 0.05;
-  usvsim::Allocator alloc(usvsim::MixerParams{vc.alpha_stern, vc.x_bow_thruster, vc.y_stern_thruster},
-                          dp, period);
+  usvsim::Allocator alloc(
+      usvsim::MixerParams{vc.alpha_stern, vc.x_bow_thruster, vc.y_stern_thruster}, dp, period);
   const double m11 = 198.0, m22 = 324.0, m66 = 150.0;
   double x = 0.0, y = 4.0, psi = 30.0 * std::numbers::pi / 180.0;  // 4 m east, heading NE
   double u = 0.0, v = 0.0, r = 0.0;

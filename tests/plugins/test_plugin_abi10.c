@@ -31,8 +31,7 @@ typedef struct {
   uint32_t struct_size;
   uint32_t step_index;
   double t, period, x_N, y_N, psi, u, v, r;
-  double psi_ref, u_ref, lateral_ref, xte, path_heading, path_curvature, along_track,
-      path_length;
+  double psi_ref, u_ref, lateral_ref, xte, path_heading, path_curvature, along_track, path_length;
   v10_vessel_constants vessel;
 } v10_input;
 
@@ -81,7 +80,8 @@ static int v10_reset(void* self, uint64_t seed, char* err, size_t err_len) {
 static int v10_step(void* self, const v10_input* in, v10_output* out, char* err, size_t err_len) {
   (void)self;
   /* The 1.0 checks: the host's structs must be at least as long as ours. */
-  if (in->struct_size < sizeof(v10_input) || in->vessel.struct_size < sizeof(v10_vessel_constants) ||
+  if (in->struct_size < sizeof(v10_input) ||
+      in->vessel.struct_size < sizeof(v10_vessel_constants) ||
       out->struct_size < sizeof(v10_output)) {
     snprintf(err, err_len, "short struct");
     return 2;
@@ -99,9 +99,9 @@ static int v10_step(void* self, const v10_input* in, v10_output* out, char* err,
 }
 
 static const v10_descriptor g_descriptor = {(1u << 16u) | 0u, (uint32_t)sizeof(v10_descriptor),
-                                            "test_abi10",         "a plugin built for ABI 1.0",
-                                            v10_create,           v10_destroy,
-                                            v10_reset,            v10_step};
+                                            "test_abi10",     "a plugin built for ABI 1.0",
+                                            v10_create,       v10_destroy,
+                                            v10_reset,        v10_step};
 
 EXPORT const v10_descriptor* usvsim_controller_get(uint32_t host_abi_version) {
   (void)host_abi_version;

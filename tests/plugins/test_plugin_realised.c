@@ -53,8 +53,14 @@ static int r_step(void* self, const usvsim_controller_input* in, usvsim_controll
 }
 
 static const usvsim_controller_descriptor g_descriptor = {
-    USVSIM_CONTROLLER_ABI_VERSION, (uint32_t)sizeof(usvsim_controller_descriptor),
-    "test_realised", "echoes the realised forces (ABI 1.1)", r_create, r_destroy, r_reset, r_step};
+    USVSIM_CONTROLLER_ABI_VERSION,
+    (uint32_t)sizeof(usvsim_controller_descriptor),
+    "test_realised",
+    "echoes the realised forces (ABI 1.1)",
+    r_create,
+    r_destroy,
+    r_reset,
+    r_step};
 
 USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get(
     uint32_t host_abi_version) {

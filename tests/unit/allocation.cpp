@@ -353,7 +353,7 @@ TEST(DelayCompensator, DisabledPassesThroughAndStartsWithoutKick) {
   usvsim::DelayCompensator dc(on, 0.05);
   EXPECT_EQ(dc.compensate(g), g);  // first call: the filter starts at the input
   const auto up = dc.compensate({20.0, -4.0, 2.0});
-  EXPECT_GT(up[0], 20.0);  // a rising command leads
+  EXPECT_GT(up[0], 20.0);               // a rising command leads
   EXPECT_LE(up[0], 10.0 + 1.5 * 10.0);  // by at most N times the step
   dc.reset();
   EXPECT_EQ(dc.compensate(g), g);

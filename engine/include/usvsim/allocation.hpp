@@ -111,7 +111,7 @@ struct ThrusterAxis {
 };
 
 struct ExactMixerParams {
-  std::array<ThrusterAxis, 3> thrusters{};      // [F_SL, F_SR, F_B]
+  std::array<ThrusterAxis, 3> thrusters{};           // [F_SL, F_SR, F_B]
   std::array<double, 3> weights{1.0, 100.0, 300.0};  // 1/N, 1/N, 1/(N m): W = diag(w_x, w_y, w_m)
 };
 
@@ -170,15 +170,15 @@ class Allocator {
  public:
   // Throws std::invalid_argument for y_st <= 0, |alpha| >= pi/2, bad exact-mixer limits or
   // weights, or bad compensator values.
-  Allocator(MixerKind kind, MixerParams paper, ExactMixerParams exact,
-            DelayCompensatorParams delay, double controller_period);
+  Allocator(MixerKind kind, MixerParams paper, ExactMixerParams exact, DelayCompensatorParams delay,
+            double controller_period);
   // The paper's mixer.
   Allocator(MixerParams mixer, DelayCompensatorParams delay, double controller_period)
       : Allocator(MixerKind::Paper, mixer, {}, delay, controller_period) {}
   void reset() { delay_.reset(); }
   std::array<double, 3> allocate(double fx, double fy, double mz) {
-    mixed_ = kind_ == MixerKind::Exact ? allocate_exact(exact_, fx, fy, mz)
-                                       : mix(mixer_, fx, fy, mz);
+    mixed_ =
+        kind_ == MixerKind::Exact ? allocate_exact(exact_, fx, fy, mz) : mix(mixer_, fx, fy, mz);
     return delay_.compensate(mixed_);
   }
   // For a plugin that commands the thrusters directly (USVSIM_OUT_THRUSTERS): the

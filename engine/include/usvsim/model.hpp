@@ -30,9 +30,9 @@ struct Model {
   std::optional<HarbourMap> map;
   std::optional<RoutePath> route;  // the smoothed path (closed loop, or a route given open loop)
   L1Params l1;
-  double mission_speed = 0.0;  // m/s
-  MixerParams mixer;                     // the paper's mixer geometry (vessel asset)
-  ExactMixerParams exact_mixer;          // real thruster geometry about the CG, limits, weights
+  double mission_speed = 0.0;               // m/s
+  MixerParams mixer;                        // the paper's mixer geometry (vessel asset)
+  ExactMixerParams exact_mixer;             // real thruster geometry about the CG, limits, weights
   std::vector<ThrusterAxis> thruster_axes;  // every thruster about the CG (realised forces)
   DelayCompensatorParams delay;
   Pose2N start;                       // initial pose of the reference point
