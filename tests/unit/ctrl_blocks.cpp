@@ -453,3 +453,45 @@ TEST(ForceLimits, FromV2500LikeConstants) {
 }
 
 }  // namespace
+
+// ABI 1.1 helpers: a 1.0 host's shorter structs are accepted and report no 1.1 fields; a
+// 1.1 host's realised forces and added masses are seen.
+namespace {
+usvsim_controller_input abi_input() {
+  usvsim_controller_input in{};
+  in.struct_size = sizeof(in);
+  in.period = 0.05;
+  in.vessel.struct_size = sizeof(in.vessel);
+  return in;
+}
+}  // namespace
+
+TEST(PluginAbi, OlderHostStructsAreAcceptedWithout11Fields) {
+  namespace ub = usvsim::blocks;
+  auto in = abi_input();
+  in.input_flags = USVSIM_IN_REALISED;  // garbage beyond a 1.0 host's size must be ignored
+  in.vessel.added_mass_surge = in.vessel.added_mass_sway = in.vessel.added_inertia_yaw = 10.0;
+  in.struct_size = static_cast<uint32_t>(ub::kInputSize_1_0);
+  in.vessel.struct_size = static_cast<uint32_t>(ub::kVesselSize_1_0);
+  EXPECT_NO_THROW(ub::check_input(in));
+  EXPECT_FALSE(ub::has_realised_forces(in));
+  EXPECT_FALSE(ub::added_mass(in.vessel).known);
+  in.struct_size = static_cast<uint32_t>(ub::kInputSize_1_0 - 8);
+  EXPECT_THROW(ub::check_input(in), ub::InputError);
+}
+
+TEST(PluginAbi, NewHostFieldsAreSeen) {
+  namespace ub = usvsim::blocks;
+  auto in = abi_input();
+  EXPECT_FALSE(ub::has_realised_forces(in));  // flag not set
+  in.input_flags = USVSIM_IN_REALISED;
+  EXPECT_TRUE(ub::has_realised_forces(in));
+  in.vessel.added_mass_surge = 24.4;
+  in.vessel.added_mass_sway = 110.6;
+  EXPECT_FALSE(ub::added_mass(in.vessel).known);  // a zero entry: not given
+  in.vessel.added_inertia_yaw = 49.9;
+  const auto a = ub::added_mass(in.vessel);
+  EXPECT_TRUE(a.known);
+  EXPECT_EQ(a.sway, 110.6);
+  EXPECT_EQ(a.yaw, 49.9);
+}

@@ -112,6 +112,11 @@ inline void check_input(const usvsim_controller_input& in) {
   require_finite(in.xte, "xte");
   require_finite(in.path_heading, "path_heading");
   require_finite(in.path_curvature, "path_curvature");
+  if (has_realised_forces(in)) {
+    require_finite(in.fx_realised, "fx_realised");
+    require_finite(in.fy_realised, "fy_realised");
+    require_finite(in.mz_realised, "mz_realised");
+  }
 }
 
 // Independent per-channel limits of the generalized force that the three-thruster
