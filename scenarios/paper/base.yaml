@@ -1,9 +1,9 @@
 # Shared base of the paper's four disturbance cases (reference/paper.tex, "Simulated
 # Experiment"): the V2500-like vessel on the Derde Haven route at the mission speed of
-# 1.4 m/s, controllers at 20 Hz on noisy GNSS/IMU measurements (sigma 0.01 m), the paper's
-# control mixer and delay compensator. Each case file sets `base: base.yaml` and adds its
-# disturbances; the controller defaults to ADRC (controllers/adrc.yaml) and a suite
-# overlays controllers/pid.yaml for the baseline.
+# 1.4 m/s, L1 guidance with crab compensation, controllers at 20 Hz on noisy GNSS/IMU
+# measurements (sigma 0.01 m), the paper's control mixer and delay compensator. Each case
+# file sets `base: base.yaml` and adds its disturbances; the controller defaults to ADRC
+# (controllers/adrc.yaml) and a suite overlays controllers/pid.yaml for the baseline.
 base: controllers/adrc.yaml
 name: paper-base
 description: ADRC vs PID trajectory tracking in the Derde Haven (paper reproduction)
@@ -25,7 +25,10 @@ mission:
   speed: 1.4                # m/s, paper
   turning_radius: auto
 guidance:
-  law: l1
+  law: l1                   # Park, Deyst & How on the course over ground (guidance.hpp)
+  l1_period: 20             # s, PX4 default; L1 = damping * period * V / pi = 6.7 m at 1.4 m/s
+  l1_damping: 0.75
+  crab: true                # heading = course setpoint - drift angle: crabs in the current
 # Allocation: the paper's small-angle mixer (mixer: exact allocates on the real thruster
 # geometry, allocation.hpp) and its delay compensator with the paper's tau_d, as a filtered
 # lead of noise gain lead_ratio. delay_compensation is left to the controller fragments
