@@ -42,6 +42,7 @@
 //  surge.beta2     wo^2 delta^(1-0.5)      (m/s)^.5/s^2 ESO gain (overrides wo)
 //  surge.delta     0.05                    m/s          fal linear zone
 //  surge.b0        1 / (m + A11)           1/kg         control gain (rigid + added mass)
+//  surge.b0_scale  1.0                     -            multiplies b0 (the tuning searches it)
 //  surge.kp        1.0                     1/s          speed-loop bandwidth
 //  heading.enabled true                    -            false: Mz = 0
 //  heading.r0      0.2                     rad/s^2      TD: acceleration limit of the profile
@@ -52,6 +53,7 @@
 //  heading.beta3   wo^3 delta^0.75         rad^.75/s^3
 //  heading.delta   0.05                    rad          fal linear zone
 //  heading.b0      1 / (I_zz + A66)        1/(kg m^2)   control gain (rigid + added inertia)
+//  heading.b0_scale 1.0                    -            multiplies b0
 //  heading.c       1.0                     -            NLSEF damping factor
 //  heading.r1      0.3                     rad/s^2      NLSEF acceleration bound
 //  heading.h1      1.5                     s            NLSEF precision factor (~1/bandwidth)
@@ -64,6 +66,7 @@
 //  lateral.beta3   wo^3 delta^0.75         m^.75/s^3
 //  lateral.delta   0.05                    m            fal linear zone
 //  lateral.b0      1 / (m + A22)           1/kg         control gain (rigid + added mass)
+//  lateral.b0_scale 1.0                    -            multiplies b0
 //  lateral.c       1.0                     -            NLSEF damping factor
 //  lateral.r1      0.05                    m/s^2        NLSEF acceleration bound
 //  lateral.h1      2.5                     s            NLSEF precision factor
@@ -106,6 +109,7 @@ struct SecondOrderGains {
   bool enabled = true;
   double r0 = 0.0, h0 = kAuto;
   double wo = 0.0, beta1 = kAuto, beta2 = kAuto, beta3 = kAuto, delta = 0.0, b0 = kAuto;
+  double b0_scale = 1.0;
   double c = 0.0, r1 = 0.0, h1 = 0.0;
 
   void read(Config& cfg, const std::string& ch, const SecondOrderGains& def) {
@@ -119,6 +123,7 @@ struct SecondOrderGains {
     beta3 = opt(cfg, ch + ".beta3", Bounds::positive());
     delta = cfg.number(ch + ".delta", def.delta, Bounds::positive());
     b0 = opt(cfg, ch + ".b0", Bounds::positive());
+    b0_scale = cfg.number(ch + ".b0_scale", def.b0_scale, Bounds::positive());
     c = cfg.number(ch + ".c", def.c, Bounds::positive());
     r1 = cfg.number(ch + ".r1", def.r1, Bounds::positive());
     h1 = cfg.number(ch + ".h1", def.h1, Bounds::positive());
@@ -129,6 +134,7 @@ struct SurgeGains {
   bool enabled = true;
   double r0 = 0.3, h0 = kAuto;
   double wo = 4.0, beta1 = kAuto, beta2 = kAuto, delta = 0.05, b0 = kAuto;
+  double b0_scale = 1.0;
   double kp = 1.0;
 
   void read(Config& cfg) {
@@ -140,6 +146,7 @@ struct SurgeGains {
     beta2 = opt(cfg, "surge.beta2", Bounds::positive());
     delta = cfg.number("surge.delta", delta, Bounds::positive());
     b0 = opt(cfg, "surge.b0", Bounds::positive());
+    b0_scale = cfg.number("surge.b0_scale", b0_scale, Bounds::positive());
     kp = cfg.number("surge.kp", kp, Bounds::positive());
   }
 };
@@ -181,7 +188,7 @@ void check_discrete(const char* channel, double beta1, double order, double h) {
 class SecondOrderChannel {
  public:
   void configure(const SecondOrderGains& g, double h, double b0_default, const char* name) {
-    const double b0 = std::isnan(g.b0) ? b0_default : g.b0;
+    const double b0 = (std::isnan(g.b0) ? b0_default : g.b0) * g.b0_scale;
     auto p = usvsim::blocks::EsoParams::from_bandwidth(g.wo, b0, g.delta, h);
     if (!std::isnan(g.beta1)) p.beta1 = g.beta1;
     if (!std::isnan(g.beta2)) p.beta2 = g.beta2;
@@ -312,7 +319,7 @@ class AdrcController {
     const double m22 = am.known ? m + am.sway : 1.8 * m;
     const double m66 = am.known ? izz + am.yaw : 1.5 * izz;
 
-    surge_b0_ = std::isnan(surge_gains_.b0) ? 1.0 / m11 : surge_gains_.b0;
+    surge_b0_ = (std::isnan(surge_gains_.b0) ? 1.0 / m11 : surge_gains_.b0) * surge_gains_.b0_scale;
     auto sp = usvsim::blocks::Eso2Params::from_bandwidth(surge_gains_.wo, surge_b0_,
                                                          surge_gains_.delta, h_);
     if (!std::isnan(surge_gains_.beta1)) sp.beta1 = surge_gains_.beta1;

@@ -86,7 +86,8 @@ void ThrusterBank::step(double dt) {
     double c = cmd_[i];
     if (std::abs(c) < t.deadband) c = 0.0;
     const double clamped = std::min(std::max(c, t.min_thrust), t.max_thrust);
-    sat_[i] = clamped != c ? 1 : 0;
+    // At or beyond a limit counts: a bounded allocation commands exactly the limit.
+    sat_[i] = (c >= t.max_thrust || c <= t.min_thrust) ? 1 : 0;
     lim_[i] = clamped;
     const double a = std::exp(-dt / t.tau);
     if (t.lag == ThrusterParams::Lag::shaft_speed) {
