@@ -2,7 +2,8 @@
 //
 // Per thruster i, each step of length dt:
 //   1. The command c (N) is limited: |c| < deadband -> 0; then clamped to
-//      [min_thrust, max_thrust] (the thruster is "saturated" when its command is at or beyond a limit).
+//      [min_thrust, max_thrust] (the thruster is "saturated" when its command is at or beyond a
+//      limit).
 //   2. The actual thrust T follows the limited command through a first-order lag, discretised
 //      exactly for a command held over the step (stable and exact for any dt), on one of:
 //      - the thrust (lag: thrust, the default): tau dT/dt = c - T,
