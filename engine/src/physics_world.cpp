@@ -62,6 +62,8 @@ struct PhysicsWorld::Impl {
   Eigen::Vector3d r_cg;
   hydro::HullDiagnostics diag;
   hydro::Wrench applied;
+  Eigen::Vector3d external_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d external_M_N = Eigen::Vector3d::Zero();
 
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -119,7 +121,11 @@ struct PhysicsWorld::Impl {
       net += w;
     }
     net += hull.gravity(s.q_NB);
-    const Eigen::Vector3d v_r = s.v_NC_B - diag.current_B;
+    net.F_B += s.q_NB.conjugate() * external_N;
+    net.M_B += s.q_NB.conjugate() * external_M_N;
+    // Relative to the water the hull floats in (current and waves), as C_A in compute(): the
+    // added mass acts on the acceleration relative to that water (hull.cpp, the derivation).
+    const Eigen::Vector3d v_r = s.v_NC_B - diag.water_B;
     net += hull.frame_terms(v_r, s.w_NB_B, diag.added_mass_factor);
     applied = hull.added_mass_scaled(net, diag.added_mass_factor);
     const Eigen::Matrix3d R = s.q_NB.toRotationMatrix();
@@ -248,6 +254,11 @@ PhysicsWorld::~PhysicsWorld() {
 
 void PhysicsWorld::set_thruster_commands(std::span<const double> c) {
   impl_->thrusters.set_commands(c);
+}
+
+void PhysicsWorld::set_external_force_N(const Eigen::Vector3d& F_N, const Eigen::Vector3d& M_N) {
+  impl_->external_N = F_N;
+  impl_->external_M_N = M_N;
 }
 
 void PhysicsWorld::step() {

@@ -470,6 +470,19 @@ HullModel::HullModel(const VesselParams& params, const FluidProperties& fluid)
   r_cg_ = params.r_cg_B;
   volume_eq_ = hs_.volume;
   Packed k = pack(params);
+  {
+    // Equilibrium area, centroid and mean depth A / b_wl of each section (the linear wave
+    // loads act on these).
+    const Eigen::Matrix3d R0 = from_euler(hs_.roll, hs_.pitch, 0.0).toRotationMatrix();
+    const PoseResult eq = evaluate_pose(k, Eigen::Vector3d(0, 0, hs_.z_ref), R0, true);
+    for (std::size_t i = 0; i < k.x.size(); ++i) {
+      const SectionClip& c = eq.clips[i];
+      sec_area_eq_.push_back(c.area);
+      sec_yc_eq_.push_back(c.area > 0.0 ? c.centroid.x() : 0.0);
+      sec_zc_eq_.push_back(c.area > 0.0 ? c.centroid.y() : 0.0);
+      sec_depth_eq_.push_back(c.area > 0.0 && c.chord > 0.0 ? c.area / c.chord : 0.0);
+    }
+  }
   sec_x_ = std::move(k.x);
   sec_dx_ = std::move(k.dx);
   off_ = std::move(k.off);
@@ -561,10 +574,15 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   const Eigen::Vector3d cm_wave(1.0 + hs_.added_mass[0] * inv_disp,
                                 1.0 + hs_.added_mass[1] * inv_disp, hs_.added_mass[2] * inv_disp);
 
+  const double inv_g = 1.0 / fluid_.g;
   constexpr std::size_t kChunk = 64;
   std::array<WaveSample, kChunk> waves_buf;
   const bool have_waves = water.waves != nullptr && !water.waves->empty();
   const Eigen::Vector3d ex = R.col(0);
+  // Heading frame H (yaw only): cos and sin of the heading.
+  const double hxy = std::hypot(R(0, 0), R(1, 0));
+  const double ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
+  const double sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;
 
   for (std::size_t base = 0; base < n; base += kChunk) {
     const std::size_t m = std::min(kChunk, n - base);
@@ -585,9 +603,21 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const double xi = sec_x_[i];
       double eta = 0.0, gx = 0.0, gy = 0.0;
       if (have_waves) {
-        eta = waves_buf[j].eta;
-        gx = waves_buf[j].deta_dx;
-        gy = waves_buf[j].deta_dy;
+        // Froude-Krylov with the depth decay of the wave pressure (the Smith effect: Smith
+        // 1883; e.g. Lewandowski 2004, "The Dynamics of Marine Craft", §3.5): the sections are
+        // clipped by the plane of equal incident-wave pressure at their depth, not by the
+        // surface. Linear theory, z_N down: p_d(d) = rho g eta - rho int_0^d a_z dz (the
+        // vertical Euler equation), so the pressure head at the section's mean depth
+        // d_i = A_i / b_i is eta - d_i a_z(d_ref) / g (one-point quadrature of the integral at
+        // the field's kinematics depth d_ref; per component 1 - k d_i e^{-k d_ref} against
+        // the exact e^{-k d_i}: 0.74 vs 0.74 at k d_i = 0.3, 0.69 vs 0.61 at 0.5 for d_ref = 0.1 m
+        // and d_i = 0.1 m). Its horizontal gradient at d_ref is -a_h(d_ref) / g exactly (the
+        // horizontal Euler equation). In long waves both tend to the surface elevation and
+        // slope: the hydrostatic-in-wave limit.
+        const WaveSample& ws = waves_buf[j];
+        eta = ws.eta - sec_depth_eq_[i] * ws.acc_N.z() * inv_g;
+        gx = -ws.acc_N.x() * inv_g;
+        gy = -ws.acc_N.y() * inv_g;
       }
       // Depth below the local surface plane of the body point (xi, y, z).
       const double c0 = p_NO.z() + xi * R(2, 0) + eta;
@@ -596,6 +626,28 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const std::size_t o = off_[i];
       const SectionClip c =
           clip_section(&ys_[o], &zs_[o], off_[i + 1] - o, c0, cy, cz, &edge_len_[o]);
+      if (have_waves && sec_area_eq_[i] > 0.0) {
+        // Wave-particle acceleration: Morison's inertia term with C_M = 1 + C_a (Morison et
+        // al. 1950; Faltinsen 1990, "Sea loads on ships and offshore structures", §4.2, the
+        // long-wave approximation for a body small against the wavelength). The 1 is the
+        // horizontal Froude-Krylov force (the pressure gradient of the wave); the vertical one
+        // is already in the buoyancy of the clipped sections, so heave takes only C_a. C_a per
+        // axis from the hull's added mass over its displaced mass. Without it the hull would
+        // be pushed by the orbital velocity through drag alone and lag the water it floats in.
+        // Strictly linear in the wave: on each section's EQUILIBRIUM area and centroid, in the
+        // heading (yaw-only) frame H. The instantaneous area (or the body axes of a pitching
+        // hull) would multiply two first-order oscillations into a spurious mean force: with
+        // waves 1-4 hull lengths long the area distribution along the hull oscillates in phase
+        // with the acceleration, a mean drift force 20-100x the short-wave theory (issue 10).
+        const Eigen::Vector3d& a_N = waves_buf[j].acc_N;
+        const Eigen::Vector3d a_H(ch * a_N.x() + sh * a_N.y(), -sh * a_N.x() + ch * a_N.y(),
+                                  a_N.z());
+        const Eigen::Vector3d fi = (rho * sec_area_eq_[i] * sec_dx_[i]) * cm_wave.cwiseProduct(a_H);
+        F_inertia += fi;
+        M_inertia +=
+            Eigen::Vector3d(xi - r_cg_.x(), sec_yc_eq_[i] - r_cg_.y(), sec_zc_eq_[i] - r_cg_.z())
+                .cross(fi);
+      }
       if (c.area <= 0.0) continue;
       ++wet;
       const double dx = sec_dx_[i];
@@ -623,41 +675,37 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const double fz = -k_heave * (c.y_max - c.y_min) * dx * std::abs(vp.z()) * vp.z();
       Eigen::Vector3d f(fx, fy, fz);
       resist -= fx;
-      if (have_waves) {
-        // Wave-particle acceleration: Morison's inertia term with C_M = 1 + C_a (Morison et
-        // al. 1950; Faltinsen 1990, "Sea loads on ships and offshore structures", §4.2, the
-        // long-wave approximation for a body small against the wavelength). The 1 is the
-        // horizontal Froude-Krylov force (the pressure gradient of the wave); the vertical one
-        // is already in the hydrostatic-in-wave buoyancy, so heave takes only C_a. C_a per axis
-        // from the hull's added mass over its displaced mass. Without it the hull would be
-        // pushed by the orbital velocity through drag alone and lag the water it floats in.
-        const Eigen::Vector3d a_B = R.transpose() * waves_buf[j].acc_N;
-        const Eigen::Vector3d fi =
-            (rho * dv) *
-            Eigen::Vector3d(cm_wave.x() * a_B.x(), cm_wave.y() * a_B.y(), cm_wave.z() * a_B.z());
-        F_inertia += fi;
-        M_inertia += Eigen::Vector3d(xi - r_cg_.x(), 0.0, 0.0).cross(fi);
-      }
       F += f;
       M += r.cross(f);
     }
   }
 
-  // The wave-inertia force is linear in the wave: it acts on the mean (equilibrium) displaced
-  // volume, distributed like the instantaneous one. Taking the instantaneous volume would
-  // multiply two first-order oscillations (volume and acceleration) into a spurious mean
-  // drift force in the direction of the waves.
+  // The wave-inertia wrench, summed in the heading frame H, in B (applied while the hull is in
+  // the water at all).
+  Eigen::Vector3d F_inertia_applied = Eigen::Vector3d::Zero();
+  Eigen::Vector3d M_inertia_applied = Eigen::Vector3d::Zero();
   if (have_waves && vol > 0.0) {
-    const double k = volume_eq_ / vol;
-    F += k * F_inertia;
-    M += k * M_inertia;
+    Eigen::Matrix3d R_NH;
+    R_NH << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
+    const Eigen::Matrix3d R_BH = R.transpose() * R_NH;
+    F_inertia_applied = R_BH * F_inertia;
+    M_inertia_applied = R_BH * M_inertia;
+    F += F_inertia_applied;
+    M += M_inertia_applied;
   }
 
+  Wrench drag_w;
+  drag_w.F_B = F - F_inertia_applied;
+  drag_w.M_B = M - M_inertia_applied;
   // Buoyancy: all strips push along the same direction (up in N), so one cross product.
   const double gr = rho * fluid_.g;
   const Eigen::Vector3d up_B = -R.row(2).transpose();
-  F += gr * vol * up_B;
-  M += gr * (mom - vol * r_cg_).cross(up_B);
+  Wrench buoy_w;
+  buoy_w.F_B = gr * vol * up_B;
+  buoy_w.M_B = gr * (mom - vol * r_cg_).cross(up_B);
+  F += buoy_w.F_B;
+  M += buoy_w.M_B;
+  const Eigen::Vector3d F_before_cor = F, M_before_cor = M;
 
   // Added-mass Coriolis/Munk terms, damping at the CG, scaled by the submerged fraction.
   // The whole-hull terms below see the velocity relative to the water the hull floats in:
@@ -673,6 +721,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   Eigen::Vector3d munk = v_r.cross(Av);
   if (!coef_.munk_moment) munk.z() = 0.0;
   M -= munk + w.cross(Aw);
+  const Eigen::Vector3d F_before_damp = F, M_before_damp = M;
   // Heave damping on the vertical velocity in N (not body w, which a trimmed hull in steady
   // forward motion has without any heave motion), as a vertical force.
   const double zdot = R.row(2).dot(v_r);
@@ -685,6 +734,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   F.y() -= fsub * (dl.y() + dq.y() * std::abs(v_r.y())) * v_r.y();
   M.z() -= fsub * (dl.z() + dq.z() * std::abs(w.z())) * w.z();
 
+  const Eigen::Vector3d F_before_lift = F, M_before_lift = M;
   // Lift in sway, proportional to the forward speed through the water U = u_r:
   //  - the hull's trailing edge (slender-body theory: Newman 1977, "Marine Hydrodynamics"
   //    §7.10 for a body whose flow leaves a sharp trailing edge; Jones 1946 for the low-aspect-
@@ -727,6 +777,17 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
     diag->wet_sections = wet;
     diag->centre_of_buoyancy_B = vol > 0.0 ? Eigen::Vector3d(mom / vol) : Eigen::Vector3d::Zero();
     diag->current_B = cur_cg_B;
+    diag->water_B = v - v_r;
+    diag->drag_wrench = drag_w;
+    diag->buoyancy_wrench = buoy_w;
+    diag->wave_inertia_wrench.F_B = F_inertia_applied;
+    diag->wave_inertia_wrench.M_B = M_inertia_applied;
+    diag->coriolis_wrench.F_B = F_before_damp - F_before_cor;
+    diag->coriolis_wrench.M_B = M_before_damp - M_before_cor;
+    diag->damping_wrench.F_B = F_before_lift - F_before_damp;
+    diag->damping_wrench.M_B = M_before_lift - M_before_damp;
+    diag->lift_wrench.F_B = F - F_before_lift;
+    diag->lift_wrench.M_B = M - M_before_lift;
   }
 }
 

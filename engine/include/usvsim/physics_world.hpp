@@ -94,6 +94,11 @@ class PhysicsWorld {
 
   // Thruster commands (N), in the vessel's thruster order; held until changed.
   void set_thruster_commands(std::span<const double> commands_N);
+  // An external force (N) through the CG and moment (N m), both in N, held until changed and
+  // applied with the other forces (through the added-mass scaling): a mooring line in tests and
+  // tools.
+  void set_external_force_N(const Eigen::Vector3d& F_N,
+                            const Eigen::Vector3d& M_N = Eigen::Vector3d::Zero());
   // One fixed step of dt. Throws PhysicsError on a blow-up (the world is then unusable).
   void step();
 

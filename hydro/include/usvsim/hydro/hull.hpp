@@ -149,6 +149,17 @@ struct HullDiagnostics {
   int wet_sections = 0;
   Eigen::Vector3d centre_of_buoyancy_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d current_B = Eigen::Vector3d::Zero();  // m/s, current at the CG in B
+  // m/s, the water the hull floats in, in B: current_B plus the volume-averaged wave orbital
+  // velocity (the velocity that C_A and frame_terms() take the hull's motion relative to).
+  Eigen::Vector3d water_B = Eigen::Vector3d::Zero();
+  // The hull wrench split by term (about the CG, in B; they sum to compute()'s output), for
+  // the mean-force breakdown (tools/wave_forces):
+  Wrench buoyancy_wrench;      // hydrostatics and Froude-Krylov (the clipped sections)
+  Wrench drag_wrench;          // strip cross-flow drag and surge resistance
+  Wrench wave_inertia_wrench;  // Morison inertia (wave-particle acceleration)
+  Wrench coriolis_wrench;      // added-mass Coriolis / Munk terms
+  Wrench damping_wrench;       // heave/roll/pitch damping and the extra CG damping
+  Wrench lift_wrench;          // hull trailing-edge and fin lift
 };
 
 class HullModel {
@@ -203,6 +214,9 @@ class HullModel {
   std::vector<double> sec_x_, sec_dx_;
   std::vector<std::size_t> off_;
   std::vector<double> ys_, zs_, edge_len_;
+  // Per section at the floating equilibrium: submerged area (m^2), its centroid (y, z) in B
+  // (m) and mean depth A / b_wl (m).
+  std::vector<double> sec_area_eq_, sec_yc_eq_, sec_zc_eq_, sec_depth_eq_;
   bool evenly_spaced_ = false;
   double spacing_ = 0.0;
 };

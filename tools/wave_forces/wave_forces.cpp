@@ -1,0 +1,302 @@
+// wave_forces: the instrumented mean-force breakdown of the wave–hull model (issue 10).
+//
+// Runs one vessel in PhysicsWorld (no thrust) in long-crested waves (a Pierson–Moskowitz sea or
+// one regular wave) and prints, over the record after a start-up transient:
+//   moored (default): a soft horizontal spring and yaw spring hold the vessel; the mean of each
+//     hull force term (hull.hpp HullDiagnostics: buoyancy/Froude–Krylov, drag, Morison inertia,
+//     added-mass Coriolis, damping, lift) in the wave direction, across it and in yaw, and the
+//     mean mooring force (= the mean wave drift force). For a regular wave also the drift-force
+//     coefficient F / (rho g a^2 B).
+//   --free: the mean downwave drift speed, and the Stokes drift of the same discretised sea at
+//     the depth of the hull's centre of buoyancy, U_s(d) = sum_i a_i^2 omega_i k_i e^{-2 k_i d}
+//     (the discrete form of (2/g) int omega^3 S(omega) e^{-2 k d} domega; Stokes 1847, e.g.
+//     Kenyon 1969, J. Geophys. Res. 74(28)).
+//   Also the roll, pitch and heave standard deviations.
+//
+// Usage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] [--regular PERIOD]
+//          [--ka KA] [--beam] [--free] [--seed N] [--seconds S] [--skip S] [--dt S]
+//          [--current M/S] [--still-air]
+// Built by CMake as build/bin/wave_forces (or build/tools/...).
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "usvsim/hydro/current.hpp"
+#include "usvsim/hydro/hull.hpp"
+#include "usvsim/hydro/waves.hpp"
+#include "usvsim/hydro/wind.hpp"
+#include "usvsim/physics_world.hpp"
+#include "usvsim/vessel_asset.hpp"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Options {
+  std::string vessel = "v2500";
+  double hs = 2.5, tp = 0.0;
+  double regular_period = 0.0, ka = 0.05;
+  bool beam = false, free = false, still_air = false;
+  int seed = 1;
+  double seconds = 600.0, skip = 100.0, dt = 0.01, current = 0.0;
+};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::cerr << "wave_forces: " << why
+            << "\nusage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] "
+               "[--regular PERIOD] [--ka KA] [--beam] [--free] [--seed N] [--seconds S] "
+               "[--skip S] [--dt S] [--current M/S] [--still-air]\n";
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto val = [&]() -> double {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      char* end = nullptr;
+      const double v = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0') usage(a + ": not a number: " + argv[i]);
+      return v;
+    };
+    if (a == "--vessel") {
+      if (i + 1 >= argc) usage("--vessel needs a value");
+      o.vessel = argv[++i];
+    } else if (a == "--hs") {
+      o.hs = val();
+    } else if (a == "--tp") {
+      o.tp = val();
+    } else if (a == "--regular") {
+      o.regular_period = val();
+    } else if (a == "--ka") {
+      o.ka = val();
+    } else if (a == "--beam") {
+      o.beam = true;
+    } else if (a == "--free") {
+      o.free = true;
+    } else if (a == "--still-air") {
+      o.still_air = true;
+    } else if (a == "--seed") {
+      o.seed = static_cast<int>(val());
+    } else if (a == "--seconds") {
+      o.seconds = val();
+    } else if (a == "--skip") {
+      o.skip = val();
+    } else if (a == "--dt") {
+      o.dt = val();
+    } else if (a == "--current") {
+      o.current = val();
+    } else {
+      usage("unknown option " + a);
+    }
+  }
+  if (o.skip >= o.seconds) usage("--skip must be below --seconds");
+  return o;
+}
+
+struct Mean {
+  double s = 0.0, s2 = 0.0;
+  long n = 0;
+  void add(double v) {
+    s += v;
+    s2 += v * v;
+    ++n;
+  }
+  [[nodiscard]] double mean() const { return n ? s / static_cast<double>(n) : 0.0; }
+  [[nodiscard]] double std() const {
+    if (n < 2) return 0.0;
+    const double m = mean();
+    return std::sqrt(std::max(0.0, s2 / static_cast<double>(n) - m * m));
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  using namespace usvsim;
+  const Options o = parse(argc, argv);
+  std::filesystem::path vp = o.vessel;
+  if (o.vessel == "v2500" || o.vessel == "otter") {
+    vp = std::filesystem::path(USVSIM_SOURCE_DIR) / "assets/vessels" / (o.vessel + ".yaml");
+  }
+  const hydro::VesselParams v = load_vessel(vp);
+  const double rho = 1025.0, g = 9.80665;
+  // Waves travel north (from the south, from_deg = 180) and the vessel heads south (head seas)
+  // or east (beam seas, waves from starboard... travelling north onto its port side).
+  const double wave_dir = 0.0;  // rad, travel direction: +x_N
+  hydro::WaveField waves;
+  double a_reg = 0.0;
+  if (o.regular_period > 0.0) {
+    const double w = 2.0 * kPi / o.regular_period;
+    const double k = w * w / g;
+    a_reg = o.ka / k;
+    hydro::WaveComponent c;
+    c.amplitude = a_reg;
+    c.omega = w;
+    c.direction = wave_dir;
+    waves = hydro::WaveField::from_components(std::span<const hydro::WaveComponent>(&c, 1));
+  } else if (o.hs > 0.0) {
+    hydro::WaveSpec spec;
+    spec.kind = hydro::SpectrumKind::PiersonMoskowitz;
+    spec.hs = o.hs;
+    spec.tp = o.tp;
+    spec.from_deg = 180.0;
+    spec.n_components = 64;
+    waves = hydro::WaveField::build(spec, static_cast<uint64_t>(o.seed));
+  }
+  hydro::CurrentModel current;
+  if (o.current > 0.0) {
+    hydro::CurrentSpec cs;
+    cs.speed = o.current;
+    cs.from_deg = 180.0;  // flowing north, with the waves
+    current = hydro::CurrentModel(cs);
+  }
+  hydro::WindModel wind(hydro::WindSpec{}, 1);
+  EnvironmentModels env;
+  env.waves = waves.empty() ? nullptr : &waves;
+  env.current = o.current > 0.0 ? &current : nullptr;
+  env.wind = o.still_air ? &wind : nullptr;
+  InitialPose pose;
+  pose.psi = o.beam ? 0.5 * kPi : kPi;  // head seas: bow to the south, into the waves
+  PhysicsWorld w(v, env, {}, o.dt, pose);
+
+  // Mooring: horizontal spring with a 60 s surge period (far below the wave frequencies) and a
+  // yaw spring with a 30 s period, each with damping on the velocity averaged over 20 s (so that
+  // it does not damp the first-order motion).
+  const double m1 = v.mass + v.hydrostatics.added_mass[0];
+  const double k_h = m1 * std::pow(2.0 * kPi / 60.0, 2);
+  const double c_h = 2.0 * 0.7 * std::sqrt(k_h * m1);
+  const double i6 = v.inertia_cg_B(2, 2) + v.hydrostatics.added_mass[5];
+  const double k_y = i6 * std::pow(2.0 * kPi / 30.0, 2);
+  const double c_y = 2.0 * 0.7 * std::sqrt(k_y * i6);
+  const double psi0 = pose.psi;
+  Eigen::Vector2d v_lp = Eigen::Vector2d::Zero();
+  double r_lp = 0.0;
+  const double a_lp = 1.0 - std::exp(-o.dt / 20.0);
+
+  enum { kBuoy, kDrag, kInertia, kCoriolis, kDamping, kLift, kTerms };
+  const char* names[kTerms] = {"buoyancy/FK", "drag", "Morison inertia", "added-mass Coriolis",
+                               "damping", "lift"};
+  Mean fx[kTerms], fy[kTerms], mz[kTerms];
+  Mean moor_x, moor_y, moor_mz, drift_u, drift_v, roll, pitch, heave;
+  double max_roll = 0.0;
+  bool capsized = false;
+  const int n = static_cast<int>(std::lround(o.seconds / o.dt));
+  const int n0 = static_cast<int>(std::lround(o.skip / o.dt));
+  const Eigen::Vector3d p_start = w.reference().p_NR_N;
+  Eigen::Vector3d p_at_skip = p_start;
+  Eigen::Vector3d F_moor = Eigen::Vector3d::Zero(), M_moor = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const ReferenceState r = w.reference();
+    if (!o.free) {
+      const Eigen::Vector3d v_N = r.q_NB * r.v_NR_B;
+      v_lp += a_lp * (v_N.head<2>() - v_lp);
+      r_lp += a_lp * (r.w_NB_B.z() - r_lp);
+      const Eigen::Vector3d d = r.p_NR_N - p_start;
+      double dpsi = r.rpy.z() - psi0;
+      dpsi = std::atan2(std::sin(dpsi), std::cos(dpsi));
+      F_moor = Eigen::Vector3d(-k_h * d.x() - c_h * v_lp.x(), -k_h * d.y() - c_h * v_lp.y(), 0.0);
+      M_moor = Eigen::Vector3d(0.0, 0.0, -k_y * dpsi - c_y * r_lp);
+      w.set_external_force_N(F_moor, M_moor);
+    }
+    w.step();
+    if (i == n0) p_at_skip = w.reference().p_NR_N;
+    if (i < n0) continue;
+    const hydro::HullDiagnostics& dg = w.hull_diagnostics();
+    const hydro::BodyState b = w.body();
+    const hydro::Wrench* terms[kTerms] = {&dg.buoyancy_wrench, &dg.drag_wrench,
+                                          &dg.wave_inertia_wrench, &dg.coriolis_wrench,
+                                          &dg.damping_wrench, &dg.lift_wrench};
+    for (int j = 0; j < kTerms; ++j) {
+      const Eigen::Vector3d F_N = b.q_NB * terms[j]->F_B;
+      const Eigen::Vector3d M_N = b.q_NB * terms[j]->M_B;
+      fx[j].add(F_N.x());
+      fy[j].add(F_N.y());
+      mz[j].add(M_N.z());
+    }
+    moor_x.add(F_moor.x());
+    moor_y.add(F_moor.y());
+    moor_mz.add(M_moor.z());
+    const ReferenceState r2 = w.reference();
+    const Eigen::Vector3d v_N = r2.q_NB * r2.v_NR_B;
+    drift_u.add(v_N.x());
+    drift_v.add(v_N.y());
+    roll.add(r2.rpy.x());
+    max_roll = std::max(max_roll, std::abs(r2.rpy.x()));
+    if ((r2.q_NB.toRotationMatrix())(2, 2) < 0.0) capsized = true;  // deck below the keel
+    pitch.add(r2.rpy.y());
+    heave.add(r2.p_NR_N.z());
+  }
+  const double span = o.seconds - o.skip;
+  const Eigen::Vector3d p_end = w.reference().p_NR_N;
+  const double hs_real = waves.empty() ? 0.0 : 4.0 * std::sqrt(waves.m0());
+  std::printf("vessel %s, %s, %s, seed %d, %.0f s (after %.0f s), dt %.3g s\n", v.name.c_str(),
+              o.regular_period > 0.0 ? "regular wave" : "PM sea", o.beam ? "beam" : "head",
+              o.seed, span, o.skip, o.dt);
+  if (o.regular_period > 0.0) {
+    std::printf("  T %.3g s, ka %.3g, a %.4g m, lambda %.4g m\n", o.regular_period, o.ka, a_reg,
+                2.0 * kPi * g * std::pow(o.regular_period / (2.0 * kPi), 2));
+  } else if (!waves.empty()) {
+    std::printf("  Hs %.3g m (sampled %.3g m), Tp %.3g s, %zu components\n", waves.hs_target(),
+                hs_real, waves.tp_target(), waves.size());
+  }
+  std::printf("  heave std %.4g m, roll std %.4g deg, pitch std %.4g deg, max |roll| %.4g deg%s\n",
+              heave.std(), roll.std() * 180.0 / kPi, pitch.std() * 180.0 / kPi,
+              max_roll * 180.0 / kPi, capsized ? ", CAPSIZED" : "");
+  if (o.free) {
+    // Stokes drift at the centre of buoyancy's depth below the mean surface (level hull).
+    const double d_cb = v.hydrostatics.centre_of_buoyancy_B.z() + v.hydrostatics.z_ref;
+    double us = 0.0, us0 = 0.0;
+    for (size_t i = 0; i < waves.size(); ++i) {
+      const hydro::WaveComponent c = waves.component(i);
+      const double k = c.omega * c.omega / g;
+      us += c.amplitude * c.amplitude * c.omega * k * std::exp(-2.0 * k * d_cb) *
+            std::cos(c.direction - wave_dir);
+      us0 += c.amplitude * c.amplitude * c.omega * k * std::cos(c.direction - wave_dir);
+    }
+    std::printf("  free drift: mean downwave %.4f m/s (by displacement %.4f m/s), across %.4f m/s\n",
+                drift_u.mean(), (p_end.x() - p_at_skip.x()) / span, drift_v.mean());
+    std::printf("  Stokes drift: %.4f m/s at the centre of buoyancy (%.3f m deep), %.4f m/s at the "
+                "surface; ratio %.3f\n",
+                us, d_cb, us0, us > 0.0 ? drift_u.mean() / us : 0.0);
+    if (o.current > 0.0) {
+      const ReferenceState re = w.reference();
+      std::printf("  current %.3f m/s: speed at the end / current = %.4f\n", o.current,
+                  (re.q_NB * re.v_NR_B).x() / o.current);
+    }
+  }
+  {
+    std::printf("  %-22s %10s %10s %10s\n", "mean term (N frame)", "F_x (N)", "F_y (N)",
+                "M_z (N m)");
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    for (int j = 0; j < kTerms; ++j) {
+      std::printf("  %-22s %10.4f %10.4f %10.4f\n", names[j], fx[j].mean(), fy[j].mean(),
+                  mz[j].mean());
+      sx += fx[j].mean();
+      sy += fy[j].mean();
+      sz += mz[j].mean();
+    }
+    std::printf("  %-22s %10.4f %10.4f %10.4f\n", "sum of hull terms", sx, sy, sz);
+    std::printf("  %-22s %10.4f %10.4f %10.4f\n", "scaling + frame terms", -(sx + moor_x.mean()),
+                -(sy + moor_y.mean()), -(sz + moor_mz.mean()));
+    std::printf("  %-22s %10.4f %10.4f %10.4f\n", "mooring (= -drift)", moor_x.mean(),
+                moor_y.mean(), moor_mz.mean());
+    std::printf("  mean drift force along the waves: %.4f N\n", -moor_x.mean());
+    if (o.regular_period > 0.0) {
+      const double B = v.beam;
+      std::printf("  drift coefficient F / (rho g a^2 B) = %.4f (B = %.3g m)\n",
+                  -moor_x.mean() / (rho * g * a_reg * a_reg * B), B);
+    }
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "wave_forces: " << e.what() << "\n";
+  return 1;
+}
