@@ -126,8 +126,8 @@ struct PhysicsWorld::Impl {
     // Relative to the water the hull floats in (current and waves), as C_A in compute(): the
     // added mass acts on the acceleration relative to that water (hull.cpp, the derivation).
     const Eigen::Vector3d v_r = s.v_NC_B - diag.water_B;
-    net += hull.frame_terms(v_r, s.w_NB_B, diag.added_mass_factor);
-    applied = hull.added_mass_scaled(net, diag.added_mass_factor);
+    net += hull.frame_terms(v_r, s.w_NB_B, s.q_NB, diag.added_mass_factor);
+    applied = hull.added_mass_scaled(net, s.q_NB, diag.added_mass_factor);
     const Eigen::Matrix3d R = s.q_NB.toRotationMatrix();
     body->applyCentralForce(bt(Eigen::Vector3d(R * applied.F_B)));
     body->applyTorque(bt(Eigen::Vector3d(R * applied.M_B)));

@@ -14,6 +14,10 @@
 //   G = F - [C_A nu_r]_1 + A_v (w x v) - A_v (w x v_c) = F - [C_A nu_r]_1 + A_v (w x v_r),
 //   H = M - [C_A nu_r]_2 - w x I w.
 // compute() supplies -C_A nu_r; frame_terms() supplies A_v (w x v_r) and -w x I w.
+// The engine uses the heading-frame forms (added_mass_scaled(q), frame_terms(q)): the same
+// derivation with the force equations written in the frame H that turns with the yaw only, so
+// that w becomes its yaw-rate part in the force terms, and v_c the water velocity including
+// the (volume-averaged) wave orbital velocity, whose acceleration is the Morison C_a term.
 #include "usvsim/hydro/hull.hpp"
 
 #include <Eigen/LU>
@@ -528,6 +532,33 @@ Wrench HullModel::added_mass_scaled(const Wrench& net, double f) const {
   return o;
 }
 
+Wrench HullModel::added_mass_scaled(const Wrench& net, const Eigen::Quaterniond& q_NB,
+                                    double f) const {
+  // Force in the heading frame H (yaw only), moment in B.
+  const Eigen::Matrix3d R = q_NB.toRotationMatrix();
+  const double hxy = std::hypot(R(0, 0), R(1, 0));
+  const double ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
+  const double sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;
+  Eigen::Matrix3d R_NH;
+  R_NH << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
+  const Eigen::Matrix3d R_BH = R.transpose() * R_NH;
+  Eigen::Vector3d F_H = R_BH.transpose() * net.F_B;
+  const std::array<double, 6>& A = hs_.added_mass;
+  for (int i = 0; i < 3; ++i) F_H[i] *= mass_ / (mass_ + f * A[static_cast<std::size_t>(i)]);
+  Wrench o = added_mass_scaled(net, f);
+  o.F_B = R_BH * F_H;
+  return o;
+}
+
+Wrench HullModel::frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
+                              const Eigen::Quaterniond& q_NB, double f) const {
+  const Eigen::Vector3d up_B = q_NB.conjugate() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d w_yaw = up_B * up_B.dot(w_B);
+  Wrench o = frame_terms(v_r_B, w_yaw, f);
+  o.M_B = -w_B.cross(inertia_.cwiseProduct(w_B));
+  return o;
+}
+
 Wrench HullModel::frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
                               double f) const {
   const std::array<double, 6>& A = hs_.added_mass;
@@ -575,6 +606,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
                                 1.0 + hs_.added_mass[1] * inv_disp, hs_.added_mass[2] * inv_disp);
 
   const double inv_g = 1.0 / fluid_.g;
+  const double depth_ref = water.waves != nullptr ? water.waves->depth_ref() : 0.0;
   constexpr std::size_t kChunk = 64;
   std::array<WaveSample, kChunk> waves_buf;
   const bool have_waves = water.waves != nullptr && !water.waves->empty();
@@ -626,6 +658,20 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const std::size_t o = off_[i];
       const SectionClip c =
           clip_section(&ys_[o], &zs_[o], off_[i + 1] - o, c0, cy, cz, &edge_len_[o]);
+      if (have_waves) {
+        // Kinematics at the section's actual depth (its equilibrium centroid in the current
+        // pose) instead of the field's fixed d_ref: first order in the difference. The product
+        // of the heave excursion and the vertical gradient is half of the Stokes drift a free
+        // body feels (<zeta du/dz> = <xi du/dx> in deep water; Longuet-Higgins 1953); without
+        // it a hull that follows the orbits drifts at about half the Stokes drift.
+        WaveSample& ws = waves_buf[j];
+        const double dd =
+            p_NO.z() + R(2, 0) * xi + R(2, 1) * sec_yc_eq_[i] + R(2, 2) * sec_zc_eq_[i] - depth_ref;
+        // Only the velocity (which enters the drag, a nonlinear term, and the whole-hull
+        // relative velocity); the Morison inertia stays strictly linear (below).
+        ws.vel_N.x() += dd * ws.dvel_dd_N.x();
+        ws.vel_N.y() += dd * ws.dvel_dd_N.y();
+      }
       if (have_waves && sec_area_eq_[i] > 0.0) {
         // Wave-particle acceleration: Morison's inertia term with C_M = 1 + C_a (Morison et
         // al. 1950; Faltinsen 1990, "Sea loads on ships and offshore structures", §4.2, the
@@ -639,7 +685,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
         // hull) would multiply two first-order oscillations into a spurious mean force: with
         // waves 1-4 hull lengths long the area distribution along the hull oscillates in phase
         // with the acceleration, a mean drift force 20-100x the short-wave theory (issue 10).
-        const Eigen::Vector3d& a_N = waves_buf[j].acc_N;
+        const Eigen::Vector3d& a_N = waves_buf[j].acc_N;  // at the section's depth (above)
         const Eigen::Vector3d a_H(ch * a_N.x() + sh * a_N.y(), -sh * a_N.x() + ch * a_N.y(),
                                   a_N.z());
         const Eigen::Vector3d fi = (rho * sec_area_eq_[i] * sec_dx_[i]) * cm_wave.cwiseProduct(a_H);
@@ -712,12 +758,20 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   // current and the (volume-averaged) wave orbital velocity. A hull carried by the orbital
   // motion has no relative velocity and so no Munk moment from it; with the orbital velocity
   // left out, heave and sway with the waves would give a spurious (A33 - A22) v w roll moment.
-  const double fsub = volume_eq_ > 0.0 ? vol / volume_eq_ : 0.0;
+  // Submergence factor of the added mass and the whole-hull terms: 1 while at least half the
+  // equilibrium volume is in the water, fading to 0 as the hull leaves it (a hull dropped from
+  // the air falls at g). Held at 1 in waves rather than V / V_eq: that ratio oscillates at
+  // first order, and its product with the first-order forces it scales is a spurious mean
+  // force (a few N on the V2500 in sea state 2; issue 10).
+  const double fsub = volume_eq_ > 0.0 ? std::min(1.0, 2.0 * vol / volume_eq_) : 0.0;
   if (have_waves && vol > 0.0) v_r -= R.transpose() * (wave_vel_N / vol);
   const std::array<double, 6>& A = hs_.added_mass;
   const Eigen::Vector3d Av(fsub * A[0] * v_r.x(), fsub * A[1] * v_r.y(), fsub * A[2] * v_r.z());
   const Eigen::Vector3d Aw(fsub * A[3] * w.x(), fsub * A[4] * w.y(), fsub * A[5] * w.z());
-  F -= w.cross(Av);
+  // The added-mass force in the heading frame (see added_mass_scaled): the frame turns with
+  // the yaw rate (about the vertical) only, so only that rate enters the centripetal terms.
+  const Eigen::Vector3d w_yaw = R.row(2).transpose() * R.row(2).dot(w);
+  F -= w_yaw.cross(Av);
   Eigen::Vector3d munk = v_r.cross(Av);
   if (!coef_.munk_moment) munk.z() = 0.0;
   M -= munk + w.cross(Aw);

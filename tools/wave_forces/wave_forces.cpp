@@ -182,10 +182,10 @@ int main(int argc, char** argv) try {
   const double a_lp = 1.0 - std::exp(-o.dt / 20.0);
 
   enum { kBuoy, kDrag, kInertia, kCoriolis, kDamping, kLift, kTerms };
-  const char* names[kTerms] = {"buoyancy/FK", "drag", "Morison inertia", "added-mass Coriolis",
-                               "damping", "lift"};
+  const char* names[kTerms] = {"buoyancy/FK",         "drag",    "Morison inertia",
+                               "added-mass Coriolis", "damping", "lift"};
   Mean fx[kTerms], fy[kTerms], mz[kTerms];
-  Mean moor_x, moor_y, moor_mz, drift_u, drift_v, roll, pitch, heave;
+  Mean app_x, moor_x, moor_y, moor_mz, drift_u, drift_v, roll, pitch, heave;
   double max_roll = 0.0;
   bool capsized = false;
   const int n = static_cast<int>(std::lround(o.seconds / o.dt));
@@ -206,14 +206,14 @@ int main(int argc, char** argv) try {
       M_moor = Eigen::Vector3d(0.0, 0.0, -k_y * dpsi - c_y * r_lp);
       w.set_external_force_N(F_moor, M_moor);
     }
+    const hydro::BodyState b = w.body();  // the state the step's forces are computed at
     w.step();
     if (i == n0) p_at_skip = w.reference().p_NR_N;
     if (i < n0) continue;
     const hydro::HullDiagnostics& dg = w.hull_diagnostics();
-    const hydro::BodyState b = w.body();
-    const hydro::Wrench* terms[kTerms] = {&dg.buoyancy_wrench, &dg.drag_wrench,
+    const hydro::Wrench* terms[kTerms] = {&dg.buoyancy_wrench,     &dg.drag_wrench,
                                           &dg.wave_inertia_wrench, &dg.coriolis_wrench,
-                                          &dg.damping_wrench, &dg.lift_wrench};
+                                          &dg.damping_wrench,      &dg.lift_wrench};
     for (int j = 0; j < kTerms; ++j) {
       const Eigen::Vector3d F_N = b.q_NB * terms[j]->F_B;
       const Eigen::Vector3d M_N = b.q_NB * terms[j]->M_B;
@@ -221,6 +221,7 @@ int main(int argc, char** argv) try {
       fy[j].add(F_N.y());
       mz[j].add(M_N.z());
     }
+    app_x.add((b.q_NB * w.applied_wrench().F_B).x());
     moor_x.add(F_moor.x());
     moor_y.add(F_moor.y());
     moor_mz.add(M_moor.z());
@@ -238,8 +239,8 @@ int main(int argc, char** argv) try {
   const Eigen::Vector3d p_end = w.reference().p_NR_N;
   const double hs_real = waves.empty() ? 0.0 : 4.0 * std::sqrt(waves.m0());
   std::printf("vessel %s, %s, %s, seed %d, %.0f s (after %.0f s), dt %.3g s\n", v.name.c_str(),
-              o.regular_period > 0.0 ? "regular wave" : "PM sea", o.beam ? "beam" : "head",
-              o.seed, span, o.skip, o.dt);
+              o.regular_period > 0.0 ? "regular wave" : "PM sea", o.beam ? "beam" : "head", o.seed,
+              span, o.skip, o.dt);
   if (o.regular_period > 0.0) {
     std::printf("  T %.3g s, ka %.3g, a %.4g m, lambda %.4g m\n", o.regular_period, o.ka, a_reg,
                 2.0 * kPi * g * std::pow(o.regular_period / (2.0 * kPi), 2));
@@ -261,11 +262,13 @@ int main(int argc, char** argv) try {
             std::cos(c.direction - wave_dir);
       us0 += c.amplitude * c.amplitude * c.omega * k * std::cos(c.direction - wave_dir);
     }
-    std::printf("  free drift: mean downwave %.4f m/s (by displacement %.4f m/s), across %.4f m/s\n",
-                drift_u.mean(), (p_end.x() - p_at_skip.x()) / span, drift_v.mean());
-    std::printf("  Stokes drift: %.4f m/s at the centre of buoyancy (%.3f m deep), %.4f m/s at the "
-                "surface; ratio %.3f\n",
-                us, d_cb, us0, us > 0.0 ? drift_u.mean() / us : 0.0);
+    std::printf(
+        "  free drift: mean downwave %.4f m/s (by displacement %.4f m/s), across %.4f m/s\n",
+        drift_u.mean(), (p_end.x() - p_at_skip.x()) / span, drift_v.mean());
+    std::printf(
+        "  Stokes drift: %.4f m/s at the centre of buoyancy (%.3f m deep), %.4f m/s at the "
+        "surface; ratio %.3f\n",
+        us, d_cb, us0, us > 0.0 ? drift_u.mean() / us : 0.0);
     if (o.current > 0.0) {
       const ReferenceState re = w.reference();
       std::printf("  current %.3f m/s: speed at the end / current = %.4f\n", o.current,
@@ -286,6 +289,7 @@ int main(int argc, char** argv) try {
     std::printf("  %-22s %10.4f %10.4f %10.4f\n", "sum of hull terms", sx, sy, sz);
     std::printf("  %-22s %10.4f %10.4f %10.4f\n", "scaling + frame terms", -(sx + moor_x.mean()),
                 -(sy + moor_y.mean()), -(sz + moor_mz.mean()));
+    std::printf("  %-22s %10.4f\n", "applied (scaled) net", app_x.mean());
     std::printf("  %-22s %10.4f %10.4f %10.4f\n", "mooring (= -drift)", moor_x.mean(),
                 moor_y.mean(), moor_mz.mean());
     std::printf("  mean drift force along the waves: %.4f N\n", -moor_x.mean());

@@ -28,7 +28,8 @@
 //      (Their moments about the CG give yaw, roll and pitch damping.)
 // Then, at the CG:
 //   6. Added-mass Coriolis and centripetal terms -C_A(nu_r) nu_r (Fossen 2021 eq. 6.43, 6.44
-//      with a diagonal M_A): force -w x (A_v nu_1r), moment -nu_1r x (A_v nu_1r) - w x (A_w w),
+//      with a diagonal M_A): force -w_z x (A_v nu_1r) (w_z: the yaw-rate part of w, about the
+//      vertical), moment -nu_1r x (A_v nu_1r) - w x (A_w w),
 //      nu_1r the CG velocity relative to the current (the Munk moment is the yaw part of the
 //      nu_1r x A_v nu_1r term; HullCoefficients::munk_moment can drop it, as Fossen's Otter).
 //   7. Linear damping -d33 z_dot (vertical, on the CG's vertical velocity in N), -d44 p,
@@ -40,9 +41,22 @@
 //      Without it the strip hull has the destabilising Munk moment but none of the lift that
 //      makes a real hull track straight (hull.cpp).
 //   9. Optional extra linear/quadratic damping in surge, sway and yaw (the asset's).
-// Added masses, the terms of 6. and the terms of 7. to 9. are scaled by the submerged-volume
-// ratio f = V / V_eq (added mass vanishes as the hull leaves the water, so a hull dropped from
-// the air falls at g, not at g m/(m + A33)).
+// Added masses, the terms of 6. and the terms of 7. to 9. are scaled by the submergence factor
+// f = min(1, 2 V / V_eq) (added mass vanishes as the hull leaves the water, so a hull dropped
+// from the air falls at g, not at g m/(m + A33); held at 1 in waves, see hull.cpp).
+//
+// Waves (issue 10: terms that are products of two first-order oscillations have a mean, the
+// wave drift; only the physical ones are kept):
+//  - the Froude–Krylov load clips each section by the plane of equal incident-wave pressure at
+//    its mean depth (the Smith effect), not by the surface (hull.cpp);
+//  - the Morison inertia term acts on each section's EQUILIBRIUM area and centroid in the
+//    heading frame: strictly linear;
+//  - the wave velocity in the drag and the whole-hull relative velocity is taken at each
+//    section's actual depth (first order about the field's depth_ref): with the horizontal
+//    position already the actual one, a hull that follows the orbits sees the Lagrangian mean
+//    velocity, i.e. drifts with the Stokes drift;
+//  - the added-mass force is linear (heading frame, yaw-rate centripetal terms only; see
+//    added_mass_scaled(q) and frame_terms(q)).
 //
 // Added mass is applied STABLY (DESIGN.md §4.2): not as -A a with the previous step's
 // acceleration, but by scaling the net body-axis force and moment (gravity, applied by the
@@ -141,7 +155,7 @@ StaticBuoyancy static_buoyancy(const VesselParams& p, const Eigen::Vector3d& p_N
 
 struct HullDiagnostics {
   double volume = 0.0;             // m^3, displaced
-  double added_mass_factor = 0.0;  // f = V / V_eq
+  double added_mass_factor = 0.0;  // f = min(1, 2 V / V_eq)
   double buoyancy = 0.0;           // N
   double wetted_surface = 0.0;     // m^2
   double resistance = 0.0;         // N, surge friction + residuary (sum of -X_i)
@@ -179,12 +193,25 @@ class HullModel {
   // Scales the net wrench about the CG (all forces, gravity included) per body axis by
   // m/(m + f A_ii) and I_ii/(I_ii + f A_ii) (f = added_mass_factor from compute()).
   [[nodiscard]] Wrench added_mass_scaled(const Wrench& net_about_cg_B, double f = 1.0) const;
+  // The same with the FORCE scaled in the heading frame H (yaw only: surge and sway
+  // horizontal, heave vertical), the moment in B: the linear-seakeeping form the engine uses.
+  // The body-axis form rotates A33 (431 kg on the V2500) with the pitch and roll, and the
+  // product of that first-order rotation with the first-order vertical force is a spurious
+  // mean surge force in waves (several N in sea state 4-5; issue 10). In calm water at small
+  // heel and trim the two forms agree to the cosine of the angle.
+  [[nodiscard]] Wrench added_mass_scaled(const Wrench& net_about_cg_B,
+                                         const Eigen::Quaterniond& q_NB, double f) const;
 
   // Terms that make an integrator of world-frame linear momentum and of body rates without a
   // gyroscopic term (Bullet with its gyroscopic flag off) solve Fossen's equations with the
   // added mass (see the file comment): force f A_v (w x v_r), moment -w x (I w).
   [[nodiscard]] Wrench frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
                                    double f = 1.0) const;
+  // Companion of the heading-frame added_mass_scaled: the frame turns with the yaw rate (the
+  // angular velocity about the vertical) only, so only that rate enters the force; the moment
+  // is the rigid-body gyroscopic -w x (I w) with the whole w.
+  [[nodiscard]] Wrench frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
+                                   const Eigen::Quaterniond& q_NB, double f) const;
 
   // Gravity m g (0, 0, 1)_N in B, through the CG (no moment).
   [[nodiscard]] Wrench gravity(const Eigen::Quaterniond& q_NB) const;
