@@ -41,6 +41,10 @@ hull:
   # 2-3 m electric survey USVs; assumed): 0.5 rho S ((1+k) Cf + C_R) U^2 = 196.96 N at 3 m/s.
   residuary_coefficient: 0.017348
   damping_ratio: {heave: 0.2, roll: 0.1, pitch: 0.2}   # fraction of critical (assumed)
+  # Quadratic (eddy-making) roll damping of the hard-chine hull in cross-flow (hull.cpp; Ikeda,
+  # Himeno & Tanaka 1978): the same 2-D drag coefficient as the bottom in heave (cd_heave,
+  # assumed). Gives d44_quadratic in N m s^2 from the sections.
+  roll_drag_coefficient: 1.0
   munk_moment: true
   # Hull lift at the transom (slender-body theory, hull.hpp) and a skeg: without them the bare
   # strip hull is directionally unstable (the Munk moment wins: Clarke's stability criterion

@@ -190,6 +190,8 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
     hc.zeta_pitch = z.number("pitch", hc.zeta_pitch, Range::closed(0.0, 2.0));
     z.finish();
   }
+  hc.roll_drag_coefficient =
+      hull.number("roll_drag_coefficient", hc.roll_drag_coefficient, Range::closed(0.0, 5.0));
   if (hull.has("added_mass")) {
     const auto a = hull.number_list("added_mass", 6, Range::non_negative("kg, kg m^2"), false);
     if (a.size() == 6) hc.added_mass = std::array<double, 6>{a[0], a[1], a[2], a[3], a[4], a[5]};

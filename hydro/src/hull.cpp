@@ -448,6 +448,41 @@ HydrostaticSummary compute_hydrostatics(const VesselParams& p, const FluidProper
     hs.t_roll = 2.0 * kPi * std::sqrt(m44 / hs.c44);
     hs.d44 = 2.0 * hc.zeta_roll * std::sqrt(hs.c44 * m44);
   }
+  // Quadratic roll damping of the hull surface in cross-flow: the eddy-making component that
+  // dominates the roll damping of a hard-chine hull at zero speed (Ikeda, Himeno & Tanaka 1978,
+  // "A prediction method for ship roll damping", Univ. Osaka Pref. report 405; Himeno 1981,
+  // "Prediction of ship roll damping: state of the art", Univ. Michigan NAME report 239, §3).
+  // Rolling at p about the CG's x axis, a contour point r = (y, z) - r_G with outward normal n
+  // moves normal to the hull at p h, h = (r x n)_x = y_r n_z - z_r n_y; a cross-flow drag
+  // pressure -1/2 rho C_D |p h| p h on it gives the moment -1/2 rho C_D |p| p int |h|^3 ds.
+  // Integrated over the submerged contour at equilibrium (16-point midpoint rule per edge).
+  if (hc.roll_drag_coefficient > 0.0) {
+    const Eigen::Matrix3d R0 = from_euler(hs.roll, hs.pitch, 0.0).toRotationMatrix();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < k.x.size(); ++i) {
+      const std::size_t o = k.off[i], n = k.off[i + 1] - o;
+      double si = 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t jn = (j + 1) % n;
+        const double ya = k.ys[o + j], za = k.zs[o + j], yb = k.ys[o + jn], zb = k.zs[o + jn];
+        const double len = std::hypot(yb - ya, zb - za);
+        if (!(len > 0.0)) continue;
+        // Outward normal of a counter-clockwise polygon in (y, z): (dz, -dy) / len.
+        const double ny = (zb - za) / len, nz = -(yb - ya) / len;
+        constexpr int kPts = 16;
+        for (int q = 0; q < kPts; ++q) {
+          const double t = (q + 0.5) / kPts;
+          const double y = ya + t * (yb - ya), z = za + t * (zb - za);
+          const double depth = hs.z_ref + R0(2, 0) * k.x[i] + R0(2, 1) * y + R0(2, 2) * z;
+          if (depth <= 0.0) continue;
+          const double h = (y - rg.y()) * nz - (z - rg.z()) * ny;
+          si += std::abs(h * h * h) * len / kPts;
+        }
+      }
+      sum += si * k.dx[i];
+    }
+    hs.d44_quadratic = 0.5 * fluid.rho * hc.roll_drag_coefficient * sum;
+  }
   if (hs.c55 > 0.0) {
     hs.t_pitch = 2.0 * kPi * std::sqrt(m55 / hs.c55);
     hs.d55 = 2.0 * hc.zeta_pitch * std::sqrt(hs.c55 * m55);
@@ -780,7 +815,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   // forward motion has without any heave motion), as a vertical force.
   const double zdot = R.row(2).dot(v_r);
   F -= (fsub * hs_.d33 * zdot) * R.row(2).transpose();
-  M.x() -= fsub * hs_.d44 * w.x();
+  M.x() -= fsub * (hs_.d44 + hs_.d44_quadratic * std::abs(w.x())) * w.x();
   M.y() -= fsub * hs_.d55 * w.y();
   const Eigen::Vector3d& dl = coef_.extra_linear_damping;
   const Eigen::Vector3d& dq = coef_.extra_quadratic_damping;

@@ -11,10 +11,13 @@
 //     the depth of the hull's centre of buoyancy, U_s(d) = sum_i a_i^2 omega_i k_i e^{-2 k_i d}
 //     (the discrete form of (2/g) int omega^3 S(omega) e^{-2 k d} domega; Stokes 1847, e.g.
 //     Kenyon 1969, J. Geophys. Res. 74(28)).
-//   Also the roll, pitch and heave standard deviations.
+//   --hold-heading (with --free): only the yaw spring, free in surge and sway (beam-on runs).
+//   Also the heave, roll and pitch standard deviations, the largest roll and whether the
+//   vessel capsized (its deck below its keel at any time).
 //
 // Usage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] [--regular PERIOD]
-//          [--ka KA] [--beam] [--free] [--seed N] [--seconds S] [--skip S] [--dt S]
+//          [--ka KA] [--beam] [--free] [--hold-heading] [--seed N] [--seconds S] [--skip S] [--dt
+//          S]
 //          [--current M/S] [--still-air]
 // Built by CMake as build/bin/wave_forces (or build/tools/...).
 #include <Eigen/Geometry>
@@ -42,16 +45,17 @@ struct Options {
   std::string vessel = "v2500";
   double hs = 2.5, tp = 0.0;
   double regular_period = 0.0, ka = 0.05;
-  bool beam = false, free = false, still_air = false;
+  bool beam = false, free = false, still_air = false, hold_heading = false;
   int seed = 1;
   double seconds = 600.0, skip = 100.0, dt = 0.01, current = 0.0;
 };
 
 [[noreturn]] void usage(const std::string& why) {
-  std::cerr << "wave_forces: " << why
-            << "\nusage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] "
-               "[--regular PERIOD] [--ka KA] [--beam] [--free] [--seed N] [--seconds S] "
-               "[--skip S] [--dt S] [--current M/S] [--still-air]\n";
+  std::cerr
+      << "wave_forces: " << why
+      << "\nusage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] "
+         "[--regular PERIOD] [--ka KA] [--beam] [--free] [--hold-heading] [--seed N] [--seconds S] "
+         "[--skip S] [--dt S] [--current M/S] [--still-air]\n";
   std::exit(2);
 }
 
@@ -81,6 +85,8 @@ Options parse(int argc, char** argv) {
       o.beam = true;
     } else if (a == "--free") {
       o.free = true;
+    } else if (a == "--hold-heading") {
+      o.hold_heading = true;
     } else if (a == "--still-air") {
       o.still_air = true;
     } else if (a == "--seed") {
@@ -195,14 +201,16 @@ int main(int argc, char** argv) try {
   Eigen::Vector3d F_moor = Eigen::Vector3d::Zero(), M_moor = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i) {
     const ReferenceState r = w.reference();
-    if (!o.free) {
+    if (!o.free || o.hold_heading) {
       const Eigen::Vector3d v_N = r.q_NB * r.v_NR_B;
       v_lp += a_lp * (v_N.head<2>() - v_lp);
       r_lp += a_lp * (r.w_NB_B.z() - r_lp);
       const Eigen::Vector3d d = r.p_NR_N - p_start;
       double dpsi = r.rpy.z() - psi0;
       dpsi = std::atan2(std::sin(dpsi), std::cos(dpsi));
-      F_moor = Eigen::Vector3d(-k_h * d.x() - c_h * v_lp.x(), -k_h * d.y() - c_h * v_lp.y(), 0.0);
+      F_moor = o.free ? Eigen::Vector3d::Zero()
+                      : Eigen::Vector3d(-k_h * d.x() - c_h * v_lp.x(),
+                                        -k_h * d.y() - c_h * v_lp.y(), 0.0);
       M_moor = Eigen::Vector3d(0.0, 0.0, -k_y * dpsi - c_y * r_lp);
       w.set_external_force_N(F_moor, M_moor);
     }

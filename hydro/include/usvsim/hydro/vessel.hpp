@@ -96,6 +96,10 @@ struct HullCoefficients {
   double zeta_heave = 0.2;
   double zeta_roll = 0.1;
   double zeta_pitch = 0.2;
+  // Cross-flow drag coefficient of the hull surface in roll (>= 0; 0: off): the quadratic,
+  // eddy-making roll damping of a hard-chine hull, M = -1/2 rho C_D |p| p sum dx int |h|^3 ds
+  // over the submerged contour at equilibrium (h the roll lever of the contour normal; hull.cpp).
+  double roll_drag_coefficient = 0.0;
   // Added mass diagonal (surge, sway, heave: kg; roll, pitch, yaw: kg m^2), about the CG.
   // nullopt: strip theory from the sections (Lewis forms; see hull.hpp).
   std::optional<std::array<double, 6>> added_mass;
@@ -168,10 +172,11 @@ struct HydrostaticSummary {
   std::array<double, 6> strip_added_mass{};  // strip theory (Lewis) values, for reference
   // Trailing-edge sections for the hull lift: 2-D sway added mass (Lewis) of the aftmost and
   // foremost wet strips, their outer edges (x_B) and centroid depths (z_B).
-  double a22_aft = 0.0, a22_fore = 0.0;               // kg/m
-  double x_aft_edge = 0.0, x_fore_edge = 0.0;         // m
-  double z_aft = 0.0, z_fore = 0.0;                   // m
-  double d33 = 0.0, d44 = 0.0, d55 = 0.0;             // linear damping (N s/m, N m s, N m s)
+  double a22_aft = 0.0, a22_fore = 0.0;        // kg/m
+  double x_aft_edge = 0.0, x_fore_edge = 0.0;  // m
+  double z_aft = 0.0, z_fore = 0.0;            // m
+  double d33 = 0.0, d44 = 0.0, d55 = 0.0;      // linear damping (N s/m, N m s, N m s)
+  double d44_quadratic = 0.0;  // N m s^2, quadratic roll damping (roll_drag_coefficient)
   double t_heave = 0.0, t_roll = 0.0, t_pitch = 0.0;  // s, undamped natural periods
 };
 

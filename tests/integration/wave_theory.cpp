@@ -1,0 +1,113 @@
+// The wave-hull model against theory, the short runs (issue 10): a free vessel in a current,
+// the mean drift force on a moored vessel in regular head waves, and the heave and pitch
+// transfer functions in long and in hull-length waves. The long irregular-sea runs (free drift
+// against the Stokes drift, beam-on survival) are in tests/regression/wave_theory_long.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "wave_experiments.hpp"
+
+namespace usvsim {
+namespace {
+
+using namespace wave_experiments;
+
+class BothVessels : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(WaveTheory, BothVessels, ::testing::Values("v2500", "otter"));
+
+TEST_P(BothVessels, FreeVesselInAHeadCurrentMovesWithTheWater) {
+  // 0.5 m/s current flowing north, vessel heading south (into it), no wind, no thrust: the
+  // current acts only through the relative velocity, so the vessel ends up moving with the
+  // water. With quadratic resistance k u_r^2 (k = 1/2 rho S C, C ~ 0.027 on the V2500) the
+  // relative speed decays as (m + A11) / (k t): about 1.6 % of 0.5 m/s at 900 s, hence 2 %.
+  const hydro::VesselParams& v = vessel(GetParam());
+  hydro::CurrentSpec cs;
+  cs.speed = 0.5;
+  cs.from_deg = 180.0;
+  const hydro::CurrentModel current(cs);
+  const RunResult r = run(v, nullptr, kPi, Restraint::Free, 900.0, 800.0, &current);
+  std::cout << v.name << ": speed with the current at 900 s " << r.end_u_N << " m/s\n";
+  EXPECT_NEAR(r.end_u_N / 0.5, 1.0, 0.02);
+}
+
+TEST_P(BothVessels, MeanDriftForceInRegularHeadWavesIsSmallAtLowSteepness) {
+  // Moored (soft spring) in regular head waves of ka = 0.05, periods 1.5-8 s (lambda 3.5-100 m
+  // against hull lengths of 2-2.5 m): the mean drift-force coefficient F / (rho g a^2 B) is
+  // bounded by the short-wave (full reflection) limit 1/2 and for waves longer than the hull
+  // falls off steeply (Faltinsen 1990, "Sea loads on ships and offshore structures", §5.2, with
+  // the finite-draft transmission of a hull drafting 0.1-0.2 of the wavelength); 0.05 is the
+  // issue's bound (the old model gave 0.2-0.5 at 1.5-1.8 s).
+  const hydro::VesselParams& v = vessel(GetParam());
+  for (double T : {1.5, 1.8, 2.5, 3.0, 4.0, 6.0, 8.0}) {
+    double a = 0.0;
+    const hydro::WaveField waves = regular_wave(T, 0.05, &a);
+    const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0);
+    ASSERT_TRUE(r.finite);
+    const double coef = -r.mean_force_N / (kRho * kG * a * a * v.beam);
+    std::cout << v.name << ": T " << T << " s, ka 0.05: F / (rho g a^2 B) = " << coef << "\n";
+    EXPECT_LT(std::abs(coef), 0.05) << "T = " << T;
+  }
+}
+
+// Disabled: fails. Theory gives a downwave (positive) mean drift force in short steep waves
+// (wave reflection: Maruo 1960, F = 1/2 rho g a^2 B R^2 >= 0). The model gives at ka = 0.12:
+// V2500 -0.0041 (1.5 s), -0.0022 (1.8 s), 0.0000 (2.5 s); the Otter +0.02 .. +0.03 at 1.5-1.8 s
+// (wave_forces --regular T --ka 0.12). Strip theory has no reflected wave: the sign is left to
+// second-order products of the motions, which are not the reflection term.
+TEST_P(BothVessels, DISABLED_MeanDriftForceHasTheorysSignInSteepShortWaves) {
+  const hydro::VesselParams& v = vessel(GetParam());
+  for (double T : {1.5, 1.8}) {
+    double a = 0.0;
+    const hydro::WaveField waves = regular_wave(T, 0.12, &a);
+    const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0);
+    const double coef = -r.mean_force_N / (kRho * kG * a * a * v.beam);
+    std::cout << v.name << ": T " << T << " s, ka 0.12: F / (rho g a^2 B) = " << coef << "\n";
+    EXPECT_GT(coef, 0.0) << "T = " << T;
+  }
+}
+
+TEST_P(BothVessels, HeaveAndPitchFollowLongWaves) {
+  // Regular head waves with lambda >= 20 L (T = 6 s: 56 m, 8 s: 100 m) and small steepness
+  // (ka = 0.02): far below the heave and pitch resonances (1.1-1.2 s) the hull follows the
+  // surface, heave RAO -> 1 and pitch amplitude -> the wave slope ka. 5 %: the quasi-static
+  // deviation at these frequencies is (omega / omega_n)^2 ~ 3-4 % at 6 s for the V2500,
+  // less for the Otter, and the Smith decay e^{-k d} over its 0.1 m mean depth is 1.3 %.
+  const hydro::VesselParams& v = vessel(GetParam());
+  for (double T : {6.0, 8.0}) {
+    double a = 0.0;
+    const double ka = 0.02;
+    const hydro::WaveField waves = regular_wave(T, ka, &a);
+    const RunResult r = run(v, &waves, kPi, Restraint::Moored, 200.0, 80.0);
+    ASSERT_TRUE(r.finite);
+    const double heave_rao = std::sqrt(2.0) * r.heave_std / a;
+    const double pitch_ratio = std::sqrt(2.0) * r.pitch_std / ka;
+    std::cout << v.name << ": T " << T << " s: heave RAO " << heave_rao << ", pitch / wave slope "
+              << pitch_ratio << "\n";
+    EXPECT_NEAR(heave_rao, 1.0, 0.05) << "T = " << T;
+    EXPECT_NEAR(pitch_ratio, 1.0, 0.05) << "T = " << T;
+  }
+}
+
+TEST_P(BothVessels, HeaveIsStronglyAttenuatedInHullLengthWaves) {
+  // lambda = L_wl: the Froude-Krylov heave force along the hull integrates over a whole
+  // wavelength, sin(k L / 2) / (k L / 2) = 0 for a prismatic hull (strip theory, e.g. Faltinsen
+  // 1990 §3), and the wave frequency (7 rad/s for 2.5 m) lies above the heave resonance. The
+  // heave RAO is far below 1; 0.3 leaves room for the hull's non-prismatic ends.
+  const hydro::VesselParams& v = vessel(GetParam());
+  const double L = v.hydrostatics.waterline_length;
+  const double T = std::sqrt(2.0 * kPi * L / kG);
+  double a = 0.0;
+  const hydro::WaveField waves = regular_wave(T, 0.05, &a);
+  const RunResult r = run(v, &waves, kPi, Restraint::Moored, 120.0, 40.0);
+  ASSERT_TRUE(r.finite);
+  const double heave_rao = std::sqrt(2.0) * r.heave_std / a;
+  std::cout << v.name << ": lambda = L_wl = " << L << " m (T " << T << " s): heave RAO "
+            << heave_rao << "\n";
+  EXPECT_LT(heave_rao, 0.3);
+}
+
+}  // namespace
+}  // namespace usvsim
