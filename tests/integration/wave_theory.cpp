@@ -52,21 +52,27 @@ TEST_P(BothVessels, MeanDriftForceInRegularHeadWavesIsSmallAtLowSteepness) {
   }
 }
 
-// Disabled: fails. Theory gives a downwave (positive) mean drift force in short steep waves
-// (wave reflection: Maruo 1960, F = 1/2 rho g a^2 B R^2 >= 0). The model gives at ka = 0.12:
-// V2500 -0.0041 (1.5 s), -0.0022 (1.8 s), 0.0000 (2.5 s); the Otter +0.02 .. +0.03 at 1.5-1.8 s
-// (wave_forces --regular T --ka 0.12). Strip theory has no reflected wave: the sign is left to
-// second-order products of the motions, which are not the reflection term.
-TEST_P(BothVessels, DISABLED_MeanDriftForceHasTheorysSignInSteepShortWaves) {
-  const hydro::VesselParams& v = vessel(GetParam());
-  for (double T : {1.5, 1.8}) {
-    double a = 0.0;
-    const hydro::WaveField waves = regular_wave(T, 0.12, &a);
-    const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0);
-    const double coef = -r.mean_force_N / (kRho * kG * a * a * v.beam);
-    std::cout << v.name << ": T " << T << " s, ka 0.12: F / (rho g a^2 B) = " << coef << "\n";
-    EXPECT_GT(coef, 0.0) << "T = " << T;
-  }
+// Theory gives a downwave (positive) mean drift force in short steep waves (wave reflection:
+// Maruo 1960, F = 1/2 rho g a^2 B R^2 >= 0). Strip theory has no reflected wave: the sign comes
+// from second-order products of the motions. Measured at ka = 0.12 (wave_forces --regular T
+// --ka 0.12): Otter +0.026 (1.5 s), +0.017 (1.8 s); V2500 -0.0041 (1.5 s), -0.0022 (1.8 s).
+double steep_short_wave_coefficient(const hydro::VesselParams& v, double T) {
+  double a = 0.0;
+  const hydro::WaveField waves = regular_wave(T, 0.12, &a);
+  const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0);
+  const double coef = -r.mean_force_N / (kRho * kG * a * a * v.beam);
+  std::cout << v.name << ": T " << T << " s, ka 0.12: F / (rho g a^2 B) = " << coef << "\n";
+  return coef;
+}
+
+TEST(WaveTheory, OtterDriftForceHasTheorysSignInSteepShortWaves) {
+  for (double T : {1.5, 1.8}) EXPECT_GT(steep_short_wave_coefficient(vessel("otter"), T), 0.0);
+}
+
+// Disabled: fails (the V2500's coefficient is slightly negative, see above); kept so that the
+// next change to the model can be checked against it.
+TEST(WaveTheory, DISABLED_V2500DriftForceHasTheorysSignInSteepShortWaves) {
+  for (double T : {1.5, 1.8}) EXPECT_GT(steep_short_wave_coefficient(vessel("v2500"), T), 0.0);
 }
 
 TEST_P(BothVessels, HeaveAndPitchFollowLongWaves) {
