@@ -155,7 +155,7 @@ inline double lane_sum(const double* v) { return (v[0] + v[1]) + (v[2] + v[3]); 
 // Raw pointers to the per-component constants (the kernel's view of a WaveField).
 struct Coefs {
   const double *kx, *ky, *omega, *phase;
-  const double *a, *akx, *aky, *vx, *vy, *vz, *ax, *ay, *az, *kvx, *kvy, *kax, *kay;
+  const double *a, *akx, *aky, *vx, *vy, *vz, *ax, *ay, *az, *kvx, *kvy;
 };
 
 // Adds the contribution of components [j0, j0 + nb) to `o`, given (c, s) = (cos, sin) of their
@@ -166,7 +166,7 @@ inline void point_block(const Coefs& q, size_t j0, size_t nb, const double* c, c
   double e[kLanes] = {}, sx[kLanes] = {}, sy[kLanes] = {};
   double ux[kLanes] = {}, uy[kLanes] = {}, uz[kLanes] = {};
   double wx[kLanes] = {}, wy[kLanes] = {}, wz[kLanes] = {};
-  double gux[kLanes] = {}, guy[kLanes] = {}, gwx[kLanes] = {}, gwy[kLanes] = {};
+  double gux[kLanes] = {}, guy[kLanes] = {};
   for (size_t j = 0; j < nb; j += kLanes) {
     for (size_t l = 0; l < kLanes; ++l) {
       const size_t b = j + l;
@@ -175,8 +175,6 @@ inline void point_block(const Coefs& q, size_t j0, size_t nb, const double* c, c
       const double ss = s[b];
       gux[l] += q.kvx[g] * cc;
       guy[l] += q.kvy[g] * cc;
-      gwx[l] += q.kax[g] * ss;
-      gwy[l] += q.kay[g] * ss;
       e[l] += q.a[g] * cc;
       sx[l] += q.akx[g] * ss;
       sy[l] += q.aky[g] * ss;
@@ -199,8 +197,6 @@ inline void point_block(const Coefs& q, size_t j0, size_t nb, const double* c, c
   o.acc_N.z() += lane_sum(wz);
   o.dvel_dd_N.x() -= lane_sum(gux);
   o.dvel_dd_N.y() -= lane_sum(guy);
-  o.dacc_dd_N.x() -= lane_sum(gwx);
-  o.dacc_dd_N.y() -= lane_sum(gwy);
 }
 
 // (cos, sin) of each component's phase at (x, y, t).
@@ -240,7 +236,7 @@ inline void sincos_float(double psi, float& sin_out, float& cos_out) {
 }
 
 struct FloatCoefs {
-  const float *a, *akx, *aky, *vx, *vy, *vz, *ax, *ay, *az, *kvx, *kvy, *kax, *kay;
+  const float *a, *akx, *aky, *vx, *vy, *vz, *ax, *ay, *az, *kvx, *kvy;
 };
 
 inline float lane_sum_f(const float* v) { return (v[0] + v[1]) + (v[2] + v[3]); }
@@ -269,7 +265,7 @@ inline void point_block_f(const FloatCoefs& q, size_t j0, size_t nb, float* c, f
   float e[kLanes] = {}, sx[kLanes] = {}, sy[kLanes] = {};
   float ux[kLanes] = {}, uy[kLanes] = {}, uz[kLanes] = {};
   float wx[kLanes] = {}, wy[kLanes] = {}, wz[kLanes] = {};
-  float gux[kLanes] = {}, guy[kLanes] = {}, gwx[kLanes] = {}, gwy[kLanes] = {};
+  float gux[kLanes] = {}, guy[kLanes] = {};
   for (size_t j = 0; j < nb; j += kLanes) {
     for (size_t l = 0; l < kLanes; ++l) {
       const size_t b = j + l;
@@ -278,8 +274,6 @@ inline void point_block_f(const FloatCoefs& q, size_t j0, size_t nb, float* c, f
       const float ss = s[b];
       gux[l] += q.kvx[g] * cc;
       guy[l] += q.kvy[g] * cc;
-      gwx[l] += q.kax[g] * ss;
-      gwy[l] += q.kay[g] * ss;
       e[l] += q.a[g] * cc;
       sx[l] += q.akx[g] * ss;
       sy[l] += q.aky[g] * ss;
@@ -304,8 +298,6 @@ inline void point_block_f(const FloatCoefs& q, size_t j0, size_t nb, float* c, f
   o.acc_N.z() += static_cast<double>(lane_sum_f(wz));
   o.dvel_dd_N.x() -= static_cast<double>(lane_sum_f(gux));
   o.dvel_dd_N.y() -= static_cast<double>(lane_sum_f(guy));
-  o.dacc_dd_N.x() -= static_cast<double>(lane_sum_f(gwx));
-  o.dacc_dd_N.y() -= static_cast<double>(lane_sum_f(gwy));
 }
 
 inline float point_block_eta_f(const float* a, size_t nb, float* c, float* s, const float* cd,
@@ -331,14 +323,13 @@ struct WaveFieldAccess {
   static Coefs coefs(const WaveField& f) {
     return Coefs{f.kx_.data(),  f.ky_.data(),  f.omega_.data(), f.phase_.data(), f.amp_.data(),
                  f.akx_.data(), f.aky_.data(), f.vx_.data(),    f.vy_.data(),    f.vz_.data(),
-                 f.ax_.data(),  f.ay_.data(),  f.az_.data(),    f.kvx_.data(),   f.kvy_.data(),
-                 f.kax_.data(), f.kay_.data()};
+                 f.ax_.data(),  f.ay_.data(),  f.az_.data(),    f.kvx_.data(),   f.kvy_.data()};
   }
   static FloatCoefs float_coefs(const WaveField& f) {
     const size_t m = f.kx_.size();
     const float* p = f.f32_.data();
-    return FloatCoefs{p,         p + m,     p + 2 * m, p + 3 * m,  p + 4 * m,  p + 5 * m, p + 6 * m,
-                      p + 7 * m, p + 8 * m, p + 9 * m, p + 10 * m, p + 11 * m, p + 12 * m};
+    return FloatCoefs{p,         p + m,     p + 2 * m, p + 3 * m, p + 4 * m, p + 5 * m,
+                      p + 6 * m, p + 7 * m, p + 8 * m, p + 9 * m, p + 10 * m};
   }
 };
 
@@ -539,8 +530,6 @@ void WaveField::push(const WaveComponent& c) {
   az_.push_back(aw2);
   kvx_.push_back(k * aw * ct);
   kvy_.push_back(k * aw * st);
-  kax_.push_back(k * aw2 * ct);
-  kay_.push_back(k * aw2 * st);
   ++n_;
 }
 
@@ -548,16 +537,15 @@ void WaveField::finish() {
   // Zero-amplitude padding: contributes exactly 0 to every sum.
   const size_t padded = (n_ + kLanes - 1) / kLanes * kLanes;
   for (auto* v : {&amp_, &omega_, &k_, &dir_, &phase_, &kx_, &ky_, &akx_, &aky_, &vx_, &vy_, &vz_,
-                  &ax_, &ay_, &az_, &kvx_, &kvy_, &kax_, &kay_}) {
+                  &ax_, &ay_, &az_, &kvx_, &kvy_}) {
     v->resize(padded, 0.0);
     v->shrink_to_fit();
   }
-  // Float copies of the 13 sum coefficients, one array [a | akx | aky | vx | vy | vz | ax |
-  // ay | az | kvx | kvy | kax | kay], each `padded` long.
-  f32_.assign(13 * padded, 0.0f);
+  // Float copies of the 11 sum coefficients, one array [a | akx | aky | vx | vy | vz | ax |
+  // ay | az | kvx | kvy], each `padded` long.
+  f32_.assign(11 * padded, 0.0f);
   size_t off = 0;
-  for (const auto* v :
-       {&amp_, &akx_, &aky_, &vx_, &vy_, &vz_, &ax_, &ay_, &az_, &kvx_, &kvy_, &kax_, &kay_}) {
+  for (const auto* v : {&amp_, &akx_, &aky_, &vx_, &vy_, &vz_, &ax_, &ay_, &az_, &kvx_, &kvy_}) {
     for (size_t i = 0; i < padded; ++i) f32_[off + i] = static_cast<float>((*v)[i]);
     off += padded;
   }

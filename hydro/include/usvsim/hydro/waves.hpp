@@ -83,11 +83,10 @@ struct WaveSample {
   double deta_dy = 0.0;  // surface slope d(eta)/d(y_N) (east)
   Eigen::Vector3d vel_N = Eigen::Vector3d::Zero();  // m/s, particle velocity at depth_ref, NED
   Eigen::Vector3d acc_N = Eigen::Vector3d::Zero();  // m/s^2, particle acceleration there, NED
-  // Their horizontal (north, east) rates of change with depth d below the mean surface at
-  // depth_ref (each component decays as e^{-k d}: d/dd = -k per component), for kinematics at
-  // a point a little above or below depth_ref (1/s and 1/s^2).
+  // Rate of change of the horizontal (north, east) velocity with depth d below the mean
+  // surface at depth_ref (each component decays as e^{-k d}: d/dd = -k per component), for the
+  // velocity at a point a little above or below depth_ref (1/s).
   Eigen::Vector2d dvel_dd_N = Eigen::Vector2d::Zero();
-  Eigen::Vector2d dacc_dd_N = Eigen::Vector2d::Zero();
 };
 
 // One Airy component, as built (or as given to from_components).
@@ -179,9 +178,9 @@ class WaveField {
   std::vector<double> akx_, aky_;                      // a kx, a ky (slopes)
   std::vector<double> vx_, vy_, vz_;                   // a w e cos(theta), a w e sin(theta), a w e
   std::vector<double> ax_, ay_, az_;                   // same with a w^2 e
-  std::vector<double> kvx_, kvy_, kax_, kay_;          // k vx, k vy, k ax, k ay (depth rates)
-  std::vector<float> f32_;  // float copies of a, akx, aky, vx, vy, vz, ax, ay, az, kvx, kvy,
-                            // kax, kay (hot paths)
+  std::vector<double> kvx_, kvy_;                      // k vx, k vy (depth rates)
+  std::vector<float> f32_;  // float copies of a, akx, aky, vx, vy, vz, ax, ay, az, kvx, kvy
+                            // (hot paths)
 };
 
 }  // namespace usvsim::hydro
