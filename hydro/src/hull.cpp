@@ -14,6 +14,10 @@
 //   G = F - [C_A nu_r]_1 + A_v (w x v) - A_v (w x v_c) = F - [C_A nu_r]_1 + A_v (w x v_r),
 //   H = M - [C_A nu_r]_2 - w x I w.
 // compute() supplies -C_A nu_r; frame_terms() supplies A_v (w x v_r) and -w x I w.
+// The engine uses the heading-frame forms (added_mass_scaled(q), frame_terms(q)): the same
+// derivation with the force equations written in the frame H that turns with the yaw only, so
+// that w becomes its yaw-rate part in the force terms, and v_c the water velocity including
+// the (volume-averaged) wave orbital velocity, whose acceleration is the Morison C_a term.
 #include "usvsim/hydro/hull.hpp"
 
 #include <Eigen/LU>
@@ -444,6 +448,41 @@ HydrostaticSummary compute_hydrostatics(const VesselParams& p, const FluidProper
     hs.t_roll = 2.0 * kPi * std::sqrt(m44 / hs.c44);
     hs.d44 = 2.0 * hc.zeta_roll * std::sqrt(hs.c44 * m44);
   }
+  // Quadratic roll damping of the hull surface in cross-flow: the eddy-making component that
+  // dominates the roll damping of a hard-chine hull at zero speed (Ikeda, Himeno & Tanaka 1978,
+  // "A prediction method for ship roll damping", Univ. Osaka Pref. report 405; Himeno 1981,
+  // "Prediction of ship roll damping: state of the art", Univ. Michigan NAME report 239, §3).
+  // Rolling at p about the CG's x axis, a contour point r = (y, z) - r_G with outward normal n
+  // moves normal to the hull at p h, h = (r x n)_x = y_r n_z - z_r n_y; a cross-flow drag
+  // pressure -1/2 rho C_D |p h| p h on it gives the moment -1/2 rho C_D |p| p int |h|^3 ds.
+  // Integrated over the submerged contour at equilibrium (16-point midpoint rule per edge).
+  if (hc.roll_drag_coefficient > 0.0) {
+    const Eigen::Matrix3d R0 = from_euler(hs.roll, hs.pitch, 0.0).toRotationMatrix();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < k.x.size(); ++i) {
+      const std::size_t o = k.off[i], n = k.off[i + 1] - o;
+      double si = 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t jn = (j + 1) % n;
+        const double ya = k.ys[o + j], za = k.zs[o + j], yb = k.ys[o + jn], zb = k.zs[o + jn];
+        const double len = std::hypot(yb - ya, zb - za);
+        if (!(len > 0.0)) continue;
+        // Outward normal of a counter-clockwise polygon in (y, z): (dz, -dy) / len.
+        const double ny = (zb - za) / len, nz = -(yb - ya) / len;
+        constexpr int kPts = 16;
+        for (int q = 0; q < kPts; ++q) {
+          const double t = (q + 0.5) / kPts;
+          const double y = ya + t * (yb - ya), z = za + t * (zb - za);
+          const double depth = hs.z_ref + R0(2, 0) * k.x[i] + R0(2, 1) * y + R0(2, 2) * z;
+          if (depth <= 0.0) continue;
+          const double h = (y - rg.y()) * nz - (z - rg.z()) * ny;
+          si += std::abs(h * h * h) * len / kPts;
+        }
+      }
+      sum += si * k.dx[i];
+    }
+    hs.d44_quadratic = 0.5 * fluid.rho * hc.roll_drag_coefficient * sum;
+  }
   if (hs.c55 > 0.0) {
     hs.t_pitch = 2.0 * kPi * std::sqrt(m55 / hs.c55);
     hs.d55 = 2.0 * hc.zeta_pitch * std::sqrt(hs.c55 * m55);
@@ -470,6 +509,19 @@ HullModel::HullModel(const VesselParams& params, const FluidProperties& fluid)
   r_cg_ = params.r_cg_B;
   volume_eq_ = hs_.volume;
   Packed k = pack(params);
+  {
+    // Equilibrium area, centroid and mean depth A / b_wl of each section (the linear wave
+    // loads act on these).
+    const Eigen::Matrix3d R0 = from_euler(hs_.roll, hs_.pitch, 0.0).toRotationMatrix();
+    const PoseResult eq = evaluate_pose(k, Eigen::Vector3d(0, 0, hs_.z_ref), R0, true);
+    for (std::size_t i = 0; i < k.x.size(); ++i) {
+      const SectionClip& c = eq.clips[i];
+      sec_area_eq_.push_back(c.area);
+      sec_yc_eq_.push_back(c.area > 0.0 ? c.centroid.x() : 0.0);
+      sec_zc_eq_.push_back(c.area > 0.0 ? c.centroid.y() : 0.0);
+      sec_depth_eq_.push_back(c.area > 0.0 && c.chord > 0.0 ? c.area / c.chord : 0.0);
+    }
+  }
   sec_x_ = std::move(k.x);
   sec_dx_ = std::move(k.dx);
   off_ = std::move(k.off);
@@ -512,6 +564,33 @@ Wrench HullModel::added_mass_scaled(const Wrench& net, double f) const {
     o.F_B[i] = net.F_B[i] * (mass_ / (mass_ + f * A[k]));
     o.M_B[i] = net.M_B[i] * (inertia_[i] / (inertia_[i] + f * A[k + 3]));
   }
+  return o;
+}
+
+Wrench HullModel::added_mass_scaled(const Wrench& net, const Eigen::Quaterniond& q_NB,
+                                    double f) const {
+  // Force in the heading frame H (yaw only), moment in B.
+  const Eigen::Matrix3d R = q_NB.toRotationMatrix();
+  const double hxy = std::hypot(R(0, 0), R(1, 0));
+  const double ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
+  const double sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;
+  Eigen::Matrix3d R_NH;
+  R_NH << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
+  const Eigen::Matrix3d R_BH = R.transpose() * R_NH;
+  Eigen::Vector3d F_H = R_BH.transpose() * net.F_B;
+  const std::array<double, 6>& A = hs_.added_mass;
+  for (int i = 0; i < 3; ++i) F_H[i] *= mass_ / (mass_ + f * A[static_cast<std::size_t>(i)]);
+  Wrench o = added_mass_scaled(net, f);
+  o.F_B = R_BH * F_H;
+  return o;
+}
+
+Wrench HullModel::frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
+                              const Eigen::Quaterniond& q_NB, double f) const {
+  const Eigen::Vector3d up_B = q_NB.conjugate() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d w_yaw = up_B * up_B.dot(w_B);
+  Wrench o = frame_terms(v_r_B, w_yaw, f);
+  o.M_B = -w_B.cross(inertia_.cwiseProduct(w_B));
   return o;
 }
 
@@ -561,10 +640,16 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   const Eigen::Vector3d cm_wave(1.0 + hs_.added_mass[0] * inv_disp,
                                 1.0 + hs_.added_mass[1] * inv_disp, hs_.added_mass[2] * inv_disp);
 
+  const double inv_g = 1.0 / fluid_.g;
+  const double depth_ref = water.waves != nullptr ? water.waves->depth_ref() : 0.0;
   constexpr std::size_t kChunk = 64;
   std::array<WaveSample, kChunk> waves_buf;
   const bool have_waves = water.waves != nullptr && !water.waves->empty();
   const Eigen::Vector3d ex = R.col(0);
+  // Heading frame H (yaw only): cos and sin of the heading.
+  const double hxy = std::hypot(R(0, 0), R(1, 0));
+  const double ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
+  const double sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;
 
   for (std::size_t base = 0; base < n; base += kChunk) {
     const std::size_t m = std::min(kChunk, n - base);
@@ -585,9 +670,21 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const double xi = sec_x_[i];
       double eta = 0.0, gx = 0.0, gy = 0.0;
       if (have_waves) {
-        eta = waves_buf[j].eta;
-        gx = waves_buf[j].deta_dx;
-        gy = waves_buf[j].deta_dy;
+        // Froude-Krylov with the depth decay of the wave pressure (the Smith effect: Smith
+        // 1883; e.g. Lewandowski 2004, "The Dynamics of Marine Craft", §3.5): the sections are
+        // clipped by the plane of equal incident-wave pressure at their depth, not by the
+        // surface. Linear theory, z_N down: p_d(d) = rho g eta - rho int_0^d a_z dz (the
+        // vertical Euler equation), so the pressure head at the section's mean depth
+        // d_i = A_i / b_i is eta - d_i a_z(d_ref) / g (one-point quadrature of the integral at
+        // the field's kinematics depth d_ref; per component 1 - k d_i e^{-k d_ref} against
+        // the exact e^{-k d_i}: 0.74 vs 0.74 at k d_i = 0.3, 0.69 vs 0.61 at 0.5 for d_ref = 0.1 m
+        // and d_i = 0.1 m). Its horizontal gradient at d_ref is -a_h(d_ref) / g exactly (the
+        // horizontal Euler equation). In long waves both tend to the surface elevation and
+        // slope: the hydrostatic-in-wave limit.
+        const WaveSample& ws = waves_buf[j];
+        eta = ws.eta - sec_depth_eq_[i] * ws.acc_N.z() * inv_g;
+        gx = -ws.acc_N.x() * inv_g;
+        gy = -ws.acc_N.y() * inv_g;
       }
       // Depth below the local surface plane of the body point (xi, y, z).
       const double c0 = p_NO.z() + xi * R(2, 0) + eta;
@@ -596,6 +693,42 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const std::size_t o = off_[i];
       const SectionClip c =
           clip_section(&ys_[o], &zs_[o], off_[i + 1] - o, c0, cy, cz, &edge_len_[o]);
+      if (have_waves) {
+        // Kinematics at the section's actual depth (its equilibrium centroid in the current
+        // pose) instead of the field's fixed d_ref: first order in the difference. The product
+        // of the heave excursion and the vertical gradient is half of the Stokes drift a free
+        // body feels (<zeta du/dz> = <xi du/dx> in deep water; Longuet-Higgins 1953); without
+        // it a hull that follows the orbits drifts at about half the Stokes drift.
+        WaveSample& ws = waves_buf[j];
+        const double dd =
+            p_NO.z() + R(2, 0) * xi + R(2, 1) * sec_yc_eq_[i] + R(2, 2) * sec_zc_eq_[i] - depth_ref;
+        // Only the velocity (which enters the drag, a nonlinear term, and the whole-hull
+        // relative velocity); the Morison inertia stays strictly linear (below).
+        ws.vel_N.x() += dd * ws.dvel_dd_N.x();
+        ws.vel_N.y() += dd * ws.dvel_dd_N.y();
+      }
+      if (have_waves && sec_area_eq_[i] > 0.0) {
+        // Wave-particle acceleration: Morison's inertia term with C_M = 1 + C_a (Morison et
+        // al. 1950; Faltinsen 1990, "Sea loads on ships and offshore structures", §4.2, the
+        // long-wave approximation for a body small against the wavelength). The 1 is the
+        // horizontal Froude-Krylov force (the pressure gradient of the wave); the vertical one
+        // is already in the buoyancy of the clipped sections, so heave takes only C_a. C_a per
+        // axis from the hull's added mass over its displaced mass. Without it the hull would
+        // be pushed by the orbital velocity through drag alone and lag the water it floats in.
+        // Strictly linear in the wave: on each section's EQUILIBRIUM area and centroid, in the
+        // heading (yaw-only) frame H. The instantaneous area (or the body axes of a pitching
+        // hull) would multiply two first-order oscillations into a spurious mean force: with
+        // waves 1-4 hull lengths long the area distribution along the hull oscillates in phase
+        // with the acceleration, a mean drift force 20-100x the short-wave theory (issue 10).
+        const Eigen::Vector3d& a_N = waves_buf[j].acc_N;  // at the section's depth (above)
+        const Eigen::Vector3d a_H(ch * a_N.x() + sh * a_N.y(), -sh * a_N.x() + ch * a_N.y(),
+                                  a_N.z());
+        const Eigen::Vector3d fi = (rho * sec_area_eq_[i] * sec_dx_[i]) * cm_wave.cwiseProduct(a_H);
+        F_inertia += fi;
+        M_inertia +=
+            Eigen::Vector3d(xi - r_cg_.x(), sec_yc_eq_[i] - r_cg_.y(), sec_zc_eq_[i] - r_cg_.z())
+                .cross(fi);
+      }
       if (c.area <= 0.0) continue;
       ++wet;
       const double dx = sec_dx_[i];
@@ -623,61 +756,66 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
       const double fz = -k_heave * (c.y_max - c.y_min) * dx * std::abs(vp.z()) * vp.z();
       Eigen::Vector3d f(fx, fy, fz);
       resist -= fx;
-      if (have_waves) {
-        // Wave-particle acceleration: Morison's inertia term with C_M = 1 + C_a (Morison et
-        // al. 1950; Faltinsen 1990, "Sea loads on ships and offshore structures", §4.2, the
-        // long-wave approximation for a body small against the wavelength). The 1 is the
-        // horizontal Froude-Krylov force (the pressure gradient of the wave); the vertical one
-        // is already in the hydrostatic-in-wave buoyancy, so heave takes only C_a. C_a per axis
-        // from the hull's added mass over its displaced mass. Without it the hull would be
-        // pushed by the orbital velocity through drag alone and lag the water it floats in.
-        const Eigen::Vector3d a_B = R.transpose() * waves_buf[j].acc_N;
-        const Eigen::Vector3d fi =
-            (rho * dv) *
-            Eigen::Vector3d(cm_wave.x() * a_B.x(), cm_wave.y() * a_B.y(), cm_wave.z() * a_B.z());
-        F_inertia += fi;
-        M_inertia += Eigen::Vector3d(xi - r_cg_.x(), 0.0, 0.0).cross(fi);
-      }
       F += f;
       M += r.cross(f);
     }
   }
 
-  // The wave-inertia force is linear in the wave: it acts on the mean (equilibrium) displaced
-  // volume, distributed like the instantaneous one. Taking the instantaneous volume would
-  // multiply two first-order oscillations (volume and acceleration) into a spurious mean
-  // drift force in the direction of the waves.
+  // The wave-inertia wrench, summed in the heading frame H, in B (applied while the hull is in
+  // the water at all).
+  Eigen::Vector3d F_inertia_applied = Eigen::Vector3d::Zero();
+  Eigen::Vector3d M_inertia_applied = Eigen::Vector3d::Zero();
   if (have_waves && vol > 0.0) {
-    const double k = volume_eq_ / vol;
-    F += k * F_inertia;
-    M += k * M_inertia;
+    Eigen::Matrix3d R_NH;
+    R_NH << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
+    const Eigen::Matrix3d R_BH = R.transpose() * R_NH;
+    F_inertia_applied = R_BH * F_inertia;
+    M_inertia_applied = R_BH * M_inertia;
+    F += F_inertia_applied;
+    M += M_inertia_applied;
   }
 
+  Wrench drag_w;
+  drag_w.F_B = F - F_inertia_applied;
+  drag_w.M_B = M - M_inertia_applied;
   // Buoyancy: all strips push along the same direction (up in N), so one cross product.
   const double gr = rho * fluid_.g;
   const Eigen::Vector3d up_B = -R.row(2).transpose();
-  F += gr * vol * up_B;
-  M += gr * (mom - vol * r_cg_).cross(up_B);
+  Wrench buoy_w;
+  buoy_w.F_B = gr * vol * up_B;
+  buoy_w.M_B = gr * (mom - vol * r_cg_).cross(up_B);
+  F += buoy_w.F_B;
+  M += buoy_w.M_B;
+  const Eigen::Vector3d F_before_cor = F, M_before_cor = M;
 
   // Added-mass Coriolis/Munk terms, damping at the CG, scaled by the submerged fraction.
   // The whole-hull terms below see the velocity relative to the water the hull floats in:
   // current and the (volume-averaged) wave orbital velocity. A hull carried by the orbital
   // motion has no relative velocity and so no Munk moment from it; with the orbital velocity
   // left out, heave and sway with the waves would give a spurious (A33 - A22) v w roll moment.
-  const double fsub = volume_eq_ > 0.0 ? vol / volume_eq_ : 0.0;
+  // Submergence factor of the added mass and the whole-hull terms: 1 while at least half the
+  // equilibrium volume is in the water, fading to 0 as the hull leaves it (a hull dropped from
+  // the air falls at g). Held at 1 in waves rather than V / V_eq: that ratio oscillates at
+  // first order, and its product with the first-order forces it scales is a spurious mean
+  // force (a few N on the V2500 in sea state 2; issue 10).
+  const double fsub = volume_eq_ > 0.0 ? std::min(1.0, 2.0 * vol / volume_eq_) : 0.0;
   if (have_waves && vol > 0.0) v_r -= R.transpose() * (wave_vel_N / vol);
   const std::array<double, 6>& A = hs_.added_mass;
   const Eigen::Vector3d Av(fsub * A[0] * v_r.x(), fsub * A[1] * v_r.y(), fsub * A[2] * v_r.z());
   const Eigen::Vector3d Aw(fsub * A[3] * w.x(), fsub * A[4] * w.y(), fsub * A[5] * w.z());
-  F -= w.cross(Av);
+  // The added-mass force in the heading frame (see added_mass_scaled): the frame turns with
+  // the yaw rate (about the vertical) only, so only that rate enters the centripetal terms.
+  const Eigen::Vector3d w_yaw = R.row(2).transpose() * R.row(2).dot(w);
+  F -= w_yaw.cross(Av);
   Eigen::Vector3d munk = v_r.cross(Av);
   if (!coef_.munk_moment) munk.z() = 0.0;
   M -= munk + w.cross(Aw);
+  const Eigen::Vector3d F_before_damp = F, M_before_damp = M;
   // Heave damping on the vertical velocity in N (not body w, which a trimmed hull in steady
   // forward motion has without any heave motion), as a vertical force.
   const double zdot = R.row(2).dot(v_r);
   F -= (fsub * hs_.d33 * zdot) * R.row(2).transpose();
-  M.x() -= fsub * hs_.d44 * w.x();
+  M.x() -= fsub * (hs_.d44 + hs_.d44_quadratic * std::abs(w.x())) * w.x();
   M.y() -= fsub * hs_.d55 * w.y();
   const Eigen::Vector3d& dl = coef_.extra_linear_damping;
   const Eigen::Vector3d& dq = coef_.extra_quadratic_damping;
@@ -685,6 +823,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   F.y() -= fsub * (dl.y() + dq.y() * std::abs(v_r.y())) * v_r.y();
   M.z() -= fsub * (dl.z() + dq.z() * std::abs(w.z())) * w.z();
 
+  const Eigen::Vector3d F_before_lift = F, M_before_lift = M;
   // Lift in sway, proportional to the forward speed through the water U = u_r:
   //  - the hull's trailing edge (slender-body theory: Newman 1977, "Marine Hydrodynamics"
   //    §7.10 for a body whose flow leaves a sharp trailing edge; Jones 1946 for the low-aspect-
@@ -727,6 +866,17 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
     diag->wet_sections = wet;
     diag->centre_of_buoyancy_B = vol > 0.0 ? Eigen::Vector3d(mom / vol) : Eigen::Vector3d::Zero();
     diag->current_B = cur_cg_B;
+    diag->water_B = v - v_r;
+    diag->drag_wrench = drag_w;
+    diag->buoyancy_wrench = buoy_w;
+    diag->wave_inertia_wrench.F_B = F_inertia_applied;
+    diag->wave_inertia_wrench.M_B = M_inertia_applied;
+    diag->coriolis_wrench.F_B = F_before_damp - F_before_cor;
+    diag->coriolis_wrench.M_B = M_before_damp - M_before_cor;
+    diag->damping_wrench.F_B = F_before_lift - F_before_damp;
+    diag->damping_wrench.M_B = M_before_lift - M_before_damp;
+    diag->lift_wrench.F_B = F - F_before_lift;
+    diag->lift_wrench.M_B = M - M_before_lift;
   }
 }
 
