@@ -1,6 +1,7 @@
 // usvsim bench SUITE: every case x controller x repetition in parallel; results.csv,
 // summary.csv, report.md and figures (tools/report.py) in --out.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -100,6 +101,9 @@ usvsim::cli::CommandRegistrar reg{
                       "repetitions per case and controller (overrides the suite)");
       sub->add_option("--filter", a->opt.filter, "glob on CASE/CONTROLLER, e.g. 'current*/adrc'");
       sub->add_option("--duration", a->duration, "s, overrides every run's duration");
+      sub->add_option("--timeout", a->opt.timeout_s,
+                      "s of wall-clock time after which a run is stopped and failed (0: none)")
+          ->capture_default_str();
       sub->add_flag("--no-figures", a->no_figures, "skip tools/report.py");
       sub->add_flag(
           "--no-telemetry", [a](int64_t) { a->opt.keep_telemetry = false; },
@@ -111,19 +115,55 @@ usvsim::cli::CommandRegistrar reg{
       sub->add_option("--video-controller", a->video_controller,
                       "controller of the videos (default: the first)");
 #endif
-      return [a]() -> int {
-        if (a->repeats > 0) a->opt.repeats = a->repeats;
-        if (a->duration > 0.0) a->opt.duration = a->duration;
+      return [a, sub]() -> int {
+        // Exit codes: 0 ok, 1 a run failed, 2 bad input, 130 interrupted.
+        if (sub->get_option("--repeats")->count() > 0) {
+          if (a->repeats < 1) {
+            std::fprintf(stderr, "bench: --repeats must be an integer >= 1 (got %d)\n", a->repeats);
+            return 2;
+          }
+          a->opt.repeats = a->repeats;
+        }
+        if (sub->get_option("--duration")->count() > 0) {
+          if (!std::isfinite(a->duration) || a->duration <= 0.0) {
+            std::fprintf(stderr,
+                         "bench: --duration must be a finite number of seconds > 0 (got %g)\n",
+                         a->duration);
+            return 2;
+          }
+          a->opt.duration = a->duration;
+        }
+        if (!std::isfinite(a->opt.timeout_s) || a->opt.timeout_s < 0.0) {
+          std::fprintf(stderr,
+                       "bench: --timeout must be a finite number of seconds >= 0 (got %g)\n",
+                       a->opt.timeout_s);
+          return 2;
+        }
+        if (a->opt.jobs < 0) {
+          std::fprintf(stderr, "bench: --jobs must be >= 0 (got %d)\n", a->opt.jobs);
+          return 2;
+        }
+        if (a->opt.out_dir.empty()) {
+          std::fprintf(stderr, "bench: --out must not be empty\n");
+          return 2;
+        }
         a->opt.progress = !a->quiet;
         usvsim::SuiteSpec suite;
         try {
           suite = usvsim::load_suite(a->suite);
         } catch (const usvsim::ConfigError& e) {
           for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.str().c_str());
-          return 1;
+          return 2;
         }
         const auto report = usvsim::run_bench(suite, a->opt);
         usvsim::write_bench_outputs(suite, a->opt, report);
+        if (report.interrupted) {
+          std::fprintf(stderr,
+                       "bench: interrupted: %zu of %zu runs finished; results.csv, summary.csv and "
+                       "report.md in %s cover those\n",
+                       report.runs.size(), report.planned, a->opt.out_dir.c_str());
+          return 130;
+        }
         bool figures_ok = true;
         if (!a->no_figures && a->opt.keep_telemetry) figures_ok = draw_figures(a->opt.out_dir);
 #ifdef USVSIM_HAVE_RENDER

@@ -1,11 +1,13 @@
 // usvsim run SCENARIO [--out DIR] [--seed N] [--duration S]: one run; telemetry.csv and
 // summary.json in DIR. Exit 0 on success, 1 on a failed run (the telemetry recorded up to
 // the failure is kept), 2 on a scenario error.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "command_registry.hpp"
+#include "usvsim/isolation.hpp"
 #include "usvsim/model.hpp"
 #include "usvsim/simulation.hpp"
 
@@ -16,6 +18,7 @@ struct RunArgs {
   std::string out = "out";
   int64_t seed = -1;
   double duration = 0.0;
+  double timeout = 0.0;
   bool quiet = false;
 };
 
@@ -29,13 +32,35 @@ usvsim::cli::CommandRegistrar reg{
           ->capture_default_str();
       sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)");
       sub->add_option("--duration", a->duration, "s, override simulation.duration");
+      sub->add_option("--timeout", a->timeout,
+                      "s of wall-clock time after which the run is stopped and failed (0: none)");
       sub->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
-      return [a]() -> int {
+      return [a, sub]() -> int {
+        if (sub->get_option("--seed")->count() > 0 && a->seed < 0) {
+          std::fprintf(stderr, "run: --seed must be an integer >= 0 (got %lld)\n",
+                       static_cast<long long>(a->seed));
+          return 2;
+        }
+        const bool has_duration = sub->get_option("--duration")->count() > 0;
+        if (has_duration && (!std::isfinite(a->duration) || a->duration <= 0.0)) {
+          std::fprintf(stderr, "run: --duration must be a finite number of seconds > 0 (got %g)\n",
+                       a->duration);
+          return 2;
+        }
+        if (!std::isfinite(a->timeout) || a->timeout < 0.0) {
+          std::fprintf(stderr, "run: --timeout must be a finite number of seconds >= 0 (got %g)\n",
+                       a->timeout);
+          return 2;
+        }
+        if (a->out.empty()) {
+          std::fprintf(stderr, "run: --out must not be empty\n");
+          return 2;
+        }
         std::shared_ptr<const usvsim::Model> model;
         try {
           auto spec = usvsim::load_scenario(a->scenario);
           if (a->seed >= 0) spec.seed = static_cast<uint64_t>(a->seed);
-          if (a->duration > 0.0) spec.simulation.duration = a->duration;
+          if (has_duration) spec.simulation.duration = a->duration;
           model = usvsim::compile(spec);
         } catch (const usvsim::ConfigError& e) {
           for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.str().c_str());
@@ -45,7 +70,22 @@ usvsim::cli::CommandRegistrar reg{
           std::fprintf(stderr, "%s: warning: %s\n", a->scenario.c_str(), w.c_str());
         usvsim::RunOptions ro;
         ro.out_dir = a->out;
-        const usvsim::RunResult r = usvsim::run(model, ro);
+        // The run in a child process (usvsim/isolation.hpp): a plugin that crashes, exits or
+        // hangs still leaves complete telemetry lines and a summary.json with the reason.
+        usvsim::IsolatedRun job;
+        job.out_dir = ro.out_dir;
+        job.scenario = model->spec.name;
+        job.controller = model->spec.controller ? model->spec.controller->plugin : "open-loop";
+        job.body = [&model, &ro](volatile double* t) { return usvsim::run_probed(model, ro, t); };
+        usvsim::IsolationOptions iso;
+        iso.timeout_s = a->timeout;
+        const auto results = usvsim::run_isolated({job}, iso);
+        const usvsim::RunResult& r = results.front().result;
+        if (results.front().interrupted) {
+          std::fprintf(stderr, "%s: interrupted at t = %.2f s (telemetry up to then kept in %s)\n",
+                       a->scenario.c_str(), r.sim_time_s, a->out.c_str());
+          return 130;
+        }
         if (r.failed) {
           std::fprintf(
               stderr,

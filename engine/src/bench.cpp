@@ -1,17 +1,17 @@
 #include "usvsim/bench.hpp"
 
+#include "usvsim/isolation.hpp"
+
 #include <fnmatch.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -131,15 +131,21 @@ BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
   jobs = std::max(1u, std::min(jobs, static_cast<unsigned>(std::max<size_t>(n, 1))));
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<size_t> next{0};
-  std::atomic<size_t> done{0};
-  std::mutex io;
+  size_t done = 0;
 
-  auto worker = [&]() {
-    for (;;) {
-      const size_t i = next.fetch_add(1);
-      if (i >= n) return;
-      BenchRun& run = report.runs[i];
+  // Each run in its own child process (usvsim/isolation.hpp): a plugin that crashes, exits
+  // or hangs fails only its own run. The child loads and compiles the scenario itself, so
+  // the work is the same as in-process and the results are bitwise the same.
+  std::vector<IsolatedRun> jobs_list(n);
+  for (size_t i = 0; i < n; ++i) {
+    const BenchRun& run = report.runs[i];
+    IsolatedRun& job = jobs_list[i];
+    job.out_dir = run.run_dir;
+    job.telemetry = options.keep_telemetry;
+    job.scenario = run.case_name;
+    job.controller = run.controller_name;
+    job.body = [&suite, &options, &run](volatile double* sim_time) -> RunResult {
+      RunResult result;
       try {
         ScenarioSpec spec = load_scenario(run.scenario, {run.controller_file});
         spec.seed = run.seed;
@@ -152,37 +158,48 @@ BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
         RunOptions ro;
         ro.out_dir = run.run_dir;
         ro.write_telemetry = options.keep_telemetry;
-        run.result = usvsim::run(compile(spec), ro);
-      } catch (const ConfigError& e) {
-        run.result.failed = true;
-        run.result.failure_reason = e.what();
+        result = run_probed(compile(spec), ro, sim_time);
       } catch (const std::exception& e) {
-        run.result.failed = true;
-        run.result.failure_reason = e.what();
+        result.failed = true;
+        result.failure_reason = e.what();
       }
-      run.result.seed = run.seed;
-      const size_t k = done.fetch_add(1) + 1;
-      if (options.progress) {
-        const double el =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double eta = el / static_cast<double>(k) * static_cast<double>(n - k);
-        std::lock_guard<std::mutex> lock(io);
-        if (tty) {
-          std::fprintf(stderr, "\r[%zu/%zu] elapsed %.1f s, about %.1f s left   ", k, n, el, eta);
-          if (k == n) std::fputc('\n', stderr);
-        } else {
-          std::fprintf(stderr, "bench: [%zu/%zu] %s/%s rep%d %s (%.1f s)\n", k, n,
-                       run.case_name.c_str(), run.controller_name.c_str(), run.repetition,
-                       run.result.failed ? ("FAILED: " + run.result.failure_reason).c_str() : "ok",
-                       el);
-        }
-        std::fflush(stderr);
-      }
+      return result;
+    };
+  }
+  IsolationOptions iso;
+  iso.jobs = jobs;
+  iso.timeout_s = options.timeout_s;
+  iso.on_done = [&](size_t i, const RunResult& result) {
+    BenchRun& run = report.runs[i];
+    const size_t k = ++done;
+    if (!options.progress) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = el / static_cast<double>(k) * static_cast<double>(n - k);
+    if (tty) {
+      std::fprintf(stderr, "\r[%zu/%zu] elapsed %.1f s, about %.1f s left   ", k, n, el, eta);
+      if (k == n) std::fputc('\n', stderr);
+    } else {
+      std::fprintf(stderr, "bench: [%zu/%zu] %s/%s rep%d %s (%.1f s)\n", k, n,
+                   run.case_name.c_str(), run.controller_name.c_str(), run.repetition,
+                   result.failed ? ("FAILED: " + result.failure_reason).c_str() : "ok", el);
     }
+    std::fflush(stderr);
   };
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  auto results = run_isolated(jobs_list, iso);
+  for (size_t i = 0; i < n; ++i) {
+    report.runs[i].result = std::move(results[i].result);
+    report.runs[i].result.seed = report.runs[i].seed;
+    report.runs[i].interrupted = results[i].interrupted;
+  }
+  report.interrupted = isolation_interrupted();
+  if (report.interrupted) {
+    if (options.progress && tty) std::fputc('\n', stderr);
+    // Only the runs that finished are reported.
+    std::erase_if(report.runs, [](const BenchRun& r) { return r.interrupted; });
+    report.planned = n;
+  } else {
+    report.planned = n;
+  }
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& r : report.runs) report.failed += r.result.failed ? 1 : 0;
   return report;
@@ -271,7 +288,12 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
   }
   {
     std::ofstream f(options.out_dir / "report.md");
-    f << "# usvsim benchmark: " << suite.name << "\n\n";
+    f << "# usvsim benchmark: " << suite.name << (report.interrupted ? " (interrupted)" : "")
+      << "\n\n";
+    if (report.interrupted) {
+      f << "**Interrupted** (SIGINT/SIGTERM): " << report.runs.size() << " of " << report.planned
+        << " runs finished; only those are reported.\n\n";
+    }
     f << "usvsim " << USVSIM_VERSION << ", suite `" << suite.file.string() << "`, "
       << report.runs.size() << " runs in " << fmt(report.wall_time_s, 4) << " s wall time, "
       << report.failed << " failed.\n\n";

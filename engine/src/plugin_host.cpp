@@ -2,8 +2,11 @@
 #include "usvsim/plugin_host.hpp"
 
 #include <dlfcn.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +43,42 @@ static_assert(abi_minor(USVSIM_CONTROLLER_ABI_VERSION) == USVSIM_CONTROLLER_ABI_
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
+std::atomic<PluginCallMarker*> g_marker{nullptr};
+
+// Canary after the error buffer: kCanarySize bytes of kCanaryByte, checked after each call.
+constexpr size_t kCanarySize = 64;
+constexpr unsigned char kCanaryByte = 0xA5;
+
+// Records a call into a plugin in the supervisor's marker (see PluginCallMarker); no-op
+// without one. Copies at most 64 bytes: no allocation (step() runs in the hot path).
+class CallScope {
+ public:
+  CallScope(const char* plugin, const char* call, const void* guard = nullptr,
+            size_t guard_size = 0)
+      : m_(g_marker.load(std::memory_order_relaxed)) {
+    if (m_ == nullptr) return;
+    copy(m_->plugin, sizeof(m_->plugin), plugin);
+    copy(m_->call, sizeof(m_->call), call);
+    m_->guard_lo = reinterpret_cast<uintptr_t>(guard);
+    m_->guard_hi = reinterpret_cast<uintptr_t>(guard) + guard_size;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    m_->active = 1;
+  }
+  ~CallScope() {
+    if (m_ != nullptr) m_->active = 0;
+  }
+  CallScope(const CallScope&) = delete;
+  CallScope& operator=(const CallScope&) = delete;
+
+ private:
+  static void copy(char* dst, size_t n, const char* src) {
+    size_t i = 0;
+    for (; src != nullptr && src[i] != '\0' && i + 1 < n; ++i) dst[i] = src[i];
+    dst[i] = '\0';
+  }
+  PluginCallMarker* m_;
+};
+
 // An open library with a validated descriptor; closes the handle unless released.
 struct Library {
   void* handle = nullptr;
@@ -60,7 +99,10 @@ struct Library {
 // Opens `path` and checks the descriptor against this host's ABI. Throws PluginError.
 void open_library(const fs::path& path, Library& lib) {
   dlerror();
-  lib.handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  {
+    CallScope scope(path.filename().c_str(), "dlopen");
+    lib.handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  }
   if (lib.handle == nullptr) {
     const char* e = dlerror();
     throw PluginError("cannot load controller plugin library " + quoted(path) + ": " +
@@ -75,7 +117,11 @@ void open_library(const fs::path& path, Library& lib) {
   usvsim_controller_get_fn get = nullptr;
   static_assert(sizeof(get) == sizeof(sym));
   std::memcpy(&get, &sym, sizeof(get));  // object pointer -> function pointer (POSIX dlsym)
-  const usvsim_controller_descriptor* d = get(USVSIM_CONTROLLER_ABI_VERSION);
+  const usvsim_controller_descriptor* d = nullptr;
+  {
+    CallScope scope(path.filename().c_str(), "get");
+    d = get(USVSIM_CONTROLLER_ABI_VERSION);
+  }
   const std::string host = abi_version_string(USVSIM_CONTROLLER_ABI_VERSION);
   if (d == nullptr) {
     throw PluginError("controller plugin library " + quoted(path) + " refused host ABI " + host +
@@ -112,6 +158,10 @@ bool valid_name(const std::string& name) {
 }
 
 }  // namespace
+
+void set_plugin_call_marker(PluginCallMarker* marker) {
+  g_marker.store(marker, std::memory_order_relaxed);
+}
 
 std::string abi_version_string(uint32_t version) {
   return std::to_string(abi_major(version)) + "." + std::to_string(abi_minor(version));
@@ -226,29 +276,76 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::string& name
   plugin->descriptor_ = lib.desc;
   plugin->name_ = lib.desc->name != nullptr ? lib.desc->name : path.stem().string();
   plugin->description_ = lib.desc->description != nullptr ? lib.desc->description : "";
+  // The error buffer: [.. buffer | canary][guard page], the buffer ending at the canary.
+  const size_t page = static_cast<size_t>(sysconf(_SC_PAGESIZE));
+  const size_t data = (kPluginErrorBufferSize + kCanarySize + page - 1) / page * page;
+  void* region =
+      mmap(nullptr, data + page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (region == MAP_FAILED) throw PluginError("cannot allocate the plugin error buffer");
+  plugin->err_region_ = region;
+  plugin->err_region_size_ = data + page;
+  char* base = static_cast<char*>(region);
+  if (mprotect(base + data, page, PROT_NONE) != 0) {
+    throw PluginError("cannot protect the plugin error buffer's guard page");
+  }
+  plugin->err_ = base + data - kCanarySize - kPluginErrorBufferSize;
+  std::memset(plugin->err_ + kPluginErrorBufferSize, kCanaryByte, kCanarySize);
   plugin->err_[0] = '\0';
-  void* inst = lib.desc->create(config_yaml.empty() ? "{}" : config_yaml.c_str(), plugin->err_,
-                                sizeof(plugin->err_));
-  plugin->err_[sizeof(plugin->err_) - 1] = '\0';
+  void* inst = nullptr;
+  {
+    CallScope scope(plugin->name_.c_str(), "create", base + data, page);
+    inst = lib.desc->create(config_yaml.empty() ? "{}" : config_yaml.c_str(), plugin->err_,
+                            kPluginErrorBufferSize);
+  }
+  plugin->instance_ = inst;
+  plugin->handle_ = lib.release();
+  plugin->check_error_guard("create");
+  plugin->err_[kPluginErrorBufferSize - 1] = '\0';
   if (inst == nullptr) {
     throw PluginError("controller plugin '" + plugin->name_ + "' (" + path.string() +
                       ") failed to create its controller: " +
                       (plugin->err_[0] != '\0' ? plugin->err_ : "(no message)"));
   }
-  plugin->instance_ = inst;
-  plugin->handle_ = lib.release();
   return plugin;
 }
 
 ControllerPlugin::~ControllerPlugin() {
-  if (instance_ != nullptr && descriptor_ != nullptr) descriptor_->destroy(instance_);
+  if (instance_ != nullptr && descriptor_ != nullptr) {
+    CallScope scope(name_.c_str(), "destroy");
+    descriptor_->destroy(instance_);
+  }
   if (handle_ != nullptr) dlclose(handle_);
+  if (err_region_ != nullptr) munmap(err_region_, err_region_size_);
+}
+
+void ControllerPlugin::check_error_guard(const char* call) const {
+  for (size_t i = 0; i < kCanarySize; ++i) {
+    if (static_cast<unsigned char>(err_[kPluginErrorBufferSize + i]) != kCanaryByte) {
+      throw PluginError("controller plugin '" + name_ + "' (" + path_.string() +
+                        ") wrote past the end of its error buffer (err_len = " +
+                        std::to_string(kPluginErrorBufferSize) + " bytes) in " + call);
+    }
+  }
+}
+
+const void* ControllerPlugin::guard_page() const {
+  return err_ + kPluginErrorBufferSize + kCanarySize;
+}
+
+size_t ControllerPlugin::guard_size() const {
+  return err_region_size_ - static_cast<size_t>(static_cast<const char*>(guard_page()) -
+                                                static_cast<const char*>(err_region_));
 }
 
 void ControllerPlugin::reset(uint64_t seed) {
   err_[0] = '\0';
-  const int rc = descriptor_->reset(instance_, seed, err_, sizeof(err_));
-  err_[sizeof(err_) - 1] = '\0';
+  int rc = USVSIM_OK;
+  {
+    CallScope scope(name_.c_str(), "reset", guard_page(), guard_size());
+    rc = descriptor_->reset(instance_, seed, err_, kPluginErrorBufferSize);
+  }
+  check_error_guard("reset");
+  err_[kPluginErrorBufferSize - 1] = '\0';
   if (rc != USVSIM_OK) {
     throw PluginError("controller plugin '" + name_ + "' (" + path_.string() + ") reset failed (" +
                       status_name(rc) + "): " + (err_[0] != '\0' ? err_ : "(no message)"));
@@ -268,8 +365,13 @@ void ControllerPlugin::step(const usvsim_controller_input& in, usvsim_controller
   out = usvsim_controller_output{};
   out.struct_size = static_cast<uint32_t>(sizeof(usvsim_controller_output));
   err_[0] = '\0';
-  const int rc = descriptor_->step(instance_, &in_, &out, err_, sizeof(err_));
-  err_[sizeof(err_) - 1] = '\0';
+  int rc = USVSIM_OK;
+  {
+    CallScope scope(name_.c_str(), "step", guard_page(), guard_size());
+    rc = descriptor_->step(instance_, &in_, &out, err_, kPluginErrorBufferSize);
+  }
+  check_error_guard("step");
+  err_[kPluginErrorBufferSize - 1] = '\0';
   if (rc != USVSIM_OK) {
     const std::string msg = std::string("step failed (") + status_name(rc) +
                             "): " + (err_[0] != '\0' ? err_ : "(no message)") + ",";
@@ -305,6 +407,12 @@ void ControllerPlugin::step(const usvsim_controller_input& in, usvsim_controller
   }
   for (uint32_t i = 0; i < out.n_diagnostics; ++i) {
     out.diag[i].name[USVSIM_DIAG_NAME_LEN - 1] = '\0';
+    if (!std::isfinite(out.diag[i].value)) {
+      char buf[USVSIM_DIAG_NAME_LEN + 64];
+      std::snprintf(buf, sizeof(buf), "returned a non-finite diagnostic '%s' (%g)",
+                    out.diag[i].name, out.diag[i].value);
+      fail_step(buf, in.t, in.step_index);
+    }
   }
 }
 

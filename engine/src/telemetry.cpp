@@ -1,53 +1,159 @@
 #include "usvsim/telemetry.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <stdexcept>
 
 namespace usvsim {
 
-TelemetryWriter::~TelemetryWriter() { close(); }
+namespace {
+
+// Open writers, for flush_all_from_signal(). A fixed table of lock-free atomics: readable
+// from a signal handler. More writers than slots are simply not flushed from a signal.
+constexpr int kSlots = 64;
+std::atomic<TelemetryWriter*> g_writers[kSlots];
+
+constexpr size_t kBufferSize = size_t{1} << 16;
+
+std::string errno_text(int e) {
+  return std::string(std::strerror(e)) + " (errno " + std::to_string(e) + ")";
+}
+
+}  // namespace
+
+TelemetryWriter::~TelemetryWriter() { close_quietly(); }
+
+void TelemetryWriter::write_all(const char* data, size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd_, data, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("cannot write telemetry file " + file_.string() + ": " +
+                               errno_text(errno));
+    }
+    data += w;
+    n -= static_cast<size_t>(w);
+  }
+}
 
 void TelemetryWriter::open(const std::filesystem::path& file,
                            const std::vector<std::string>& columns) {
   close();
-  f_ = std::fopen(file.c_str(), "w");
-  if (!f_) throw std::runtime_error("cannot write telemetry file " + file.string());
-  buffer_.resize(1 << 16);
-  std::setvbuf(f_, buffer_.data(), _IOFBF, buffer_.size());
+  file_ = file;
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw std::runtime_error("cannot write telemetry file " + file.string() + ": " +
+                             errno_text(errno));
+  }
   n_ = columns.size();
+  buffer_.resize(kBufferSize);
+  // A value takes at most 24 characters in %.9g ("-1.23456789e-308") plus a separator.
+  line_.resize(n_ * 32 + 1);
+  used_ = 0;
+  std::string header;
   for (size_t i = 0; i < n_; ++i) {
-    std::fputs(columns[i].c_str(), f_);
-    std::fputc(i + 1 < n_ ? ',' : '\n', f_);
+    header += columns[i];
+    header += i + 1 < n_ ? ',' : '\n';
+  }
+  write_all(header.data(), header.size());
+  for (int i = 0; i < kSlots; ++i) {
+    TelemetryWriter* expected = nullptr;
+    if (g_writers[i].compare_exchange_strong(expected, this)) {
+      slot_ = i;
+      break;
+    }
   }
 }
 
 void TelemetryWriter::row(const double* values) {
-  if (!f_) return;
+  if (fd_ < 0) return;
   // std::to_chars with 9 significant digits: the same text as printf("%.9g") at a
   // fraction of the cost (telemetry formatting was ~15% of a calm open-loop run).
-  char line[64 * 32];
+  char* line = line_.data();
+  const size_t cap = line_.size();
   size_t pos = 0;
   for (size_t i = 0; i < n_; ++i) {
-    if (pos + 40 > sizeof(line)) {
-      std::fwrite(line, 1, pos, f_);
-      pos = 0;
-    }
     const double v = values[i] == 0.0 ? 0.0 : values[i];  // no "-0"
-    const auto r = std::to_chars(line + pos, line + sizeof(line), v, std::chars_format::general, 9);
+    const auto r = std::to_chars(line + pos, line + cap, v, std::chars_format::general, 9);
     pos = static_cast<size_t>(r.ptr - line);
     line[pos++] = i + 1 < n_ ? ',' : '\n';
   }
-  std::fwrite(line, 1, pos, f_);
+  if (used_ + pos > buffer_.size()) flush();
+  std::memcpy(buffer_.data() + used_, line, pos);
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  used_ = used_ + pos;  // the line is committed only now
 }
 
 void TelemetryWriter::flush() {
-  if (f_) std::fflush(f_);
+  if (fd_ < 0 || used_ == 0) return;
+  flushing_ = 1;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  try {
+    write_all(buffer_.data(), used_);
+  } catch (...) {
+    used_ = 0;
+    flushing_ = 0;
+    throw;
+  }
+  used_ = 0;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  flushing_ = 0;
 }
 
 void TelemetryWriter::close() {
-  if (f_) {
-    std::fclose(f_);
-    f_ = nullptr;
+  if (fd_ < 0) return;
+  try {
+    flush();
+  } catch (...) {
+    close_quietly();
+    throw;
+  }
+  if (slot_ >= 0) g_writers[slot_].store(nullptr);
+  slot_ = -1;
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    throw std::runtime_error("cannot close telemetry file " + file_.string() + ": " +
+                             errno_text(errno));
+  }
+}
+
+void TelemetryWriter::close_quietly() noexcept {
+  if (fd_ < 0) return;
+  if (slot_ >= 0) g_writers[slot_].store(nullptr);
+  slot_ = -1;
+  if (used_ > 0 && !flushing_) {
+    try {
+      write_all(buffer_.data(), used_);
+    } catch (...) {
+    }
+    used_ = 0;
+  }
+  ::close(fd_);
+  fd_ = -1;
+}
+
+void TelemetryWriter::flush_all_from_signal() noexcept {
+  for (auto& slot : g_writers) {
+    TelemetryWriter* w = slot.load();
+    if (w == nullptr || w->fd_ < 0 || w->flushing_) continue;
+    w->flushing_ = 1;
+    const char* p = w->buffer_.data();
+    size_t n = w->used_;
+    while (n > 0) {
+      const ssize_t k = ::write(w->fd_, p, n);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0) break;
+      p += k;
+      n -= static_cast<size_t>(k);
+    }
+    w->used_ = 0;
+    w->flushing_ = 0;
   }
 }
 

@@ -1,4 +1,5 @@
-# Test-only controller plugins for tests/integration/plugin_host.cpp, in
+# Test-only controller plugins for tests/integration/plugin_host.cpp (and, faulty_*,
+# tests/integration/faulty_plugins.cpp), in
 # ${PROJECT_BINARY_DIR}/tests/plugins (never installed, not in the plugin search path):
 #   usvsim_controller_test_abi99        declares ABI major 99
 #   usvsim_controller_test_short        declares a descriptor shorter than the host's
@@ -17,6 +18,23 @@ foreach(_kind abi99 short create_fails nan)
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize)
   if(TARGET integration_plugin_host)
     add_dependencies(integration_plugin_host ${_tgt})
+  endif()
+endforeach()
+# Faulty plugins (faulty_plugin.c): from t = 3 s each one misbehaves as its name says.
+#   segv abort exit0 hang nan_diag err_overrun err_overrun_big; ctor crashes inside dlopen.
+foreach(_kind segv abort exit0 hang nan_diag err_overrun err_overrun_big ctor)
+  set(_tgt usvsim_controller_faulty_${_kind})
+  add_library(${_tgt} MODULE faulty_plugin.c)
+  set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
+    C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
+  string(TOUPPER ${_kind} _KIND)
+  target_compile_definitions(${_tgt} PRIVATE FAULT_${_KIND}=1 FAULTY_NAME="faulty_${_kind}"
+    _DEFAULT_SOURCE=1)
+  target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Werror)
+  # No sanitizer: the faults are the point (ASan would report them itself, in the child).
+  target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi m)
+  if(TARGET integration_faulty_plugins)
+    add_dependencies(integration_faulty_plugins ${_tgt})
   endif()
 endforeach()
 # The host test also loads the real plugins; the example test installs the whole build.

@@ -1,7 +1,8 @@
 // The batch runner behind `usvsim bench`: every (case, controller, repetition) of a suite
-// in parallel worker threads. Each run is independent and deterministic (its own Model,
-// seed and output folder), and results are stored by run index, so results.csv is
-// bitwise identical whatever the number of jobs.
+// in parallel child processes (usvsim/isolation.hpp: a crashing, exiting or hanging plugin
+// fails only its own run, with the reason in results.csv). Each run is independent and
+// deterministic (its own Model, seed and output folder), and results are stored by run
+// index, so results.csv is bitwise identical whatever the number of jobs.
 #pragma once
 
 #include <filesystem>
@@ -23,6 +24,7 @@ struct BenchOptions {
   std::optional<double> duration;  // s, overrides every run's duration
   bool keep_telemetry = true;      // DIR/runs/<case>/<controller>/rep<i>/telemetry.csv
   bool progress = true;            // progress on stderr (a line per run when not a tty)
+  double timeout_s = 600.0;        // wall-clock limit of one run (its child is killed); 0: none
 };
 
 struct BenchRun {
@@ -34,12 +36,15 @@ struct BenchRun {
   std::filesystem::path controller_file;
   std::filesystem::path run_dir;
   RunResult result;
+  bool interrupted = false;  // SIGINT/SIGTERM stopped the batch before this run finished
 };
 
 struct BenchReport {
   std::vector<BenchRun> runs;  // in suite order: case, controller, repetition
   double wall_time_s = 0.0;
   int failed = 0;
+  bool interrupted = false;  // SIGINT/SIGTERM: runs holds only the runs that finished
+  size_t planned = 0;        // runs in the plan
 };
 
 // Expands the suite into runs (applying repeats/filter), without running them.

@@ -14,6 +14,7 @@
 // descriptor. Every problem is a PluginError whose message names the library.
 #pragma once
 
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -29,6 +30,26 @@ class PluginError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Crash attribution for a supervising process (usvsim/isolation.hpp). While the host is inside
+// a call into a plugin (dlopen, create, reset, step, destroy), the marker installed here holds
+// the plugin's name and the call, and `active` is 1; the host clears it after the call. The
+// marker lives in memory shared with the parent, so it survives the child's death. Null (the
+// default): nothing is recorded. guard_lo/guard_hi: the inaccessible page after the plugin's
+// error buffer, so that a fault there reads "wrote past err_len".
+struct PluginCallMarker {
+  volatile sig_atomic_t active;
+  char plugin[64];
+  char call[16];
+  volatile uintptr_t guard_lo, guard_hi;
+};
+void set_plugin_call_marker(PluginCallMarker* marker);
+
+// The error buffer passed to the plugin (err, err_len): host-owned, kErrorBufferSize bytes
+// followed by a canary checked after every call and then an inaccessible guard page, so a
+// plugin that writes past err_len is reported (small overrun) or faults (large overrun)
+// instead of corrupting the host's heap.
+inline constexpr size_t kPluginErrorBufferSize = 1024;
 
 // "MAJOR.MINOR" of a packed ABI version.
 std::string abi_version_string(uint32_t version);
@@ -85,6 +106,10 @@ class ControllerPlugin {
  private:
   ControllerPlugin() = default;
   [[noreturn]] void fail_step(const char* what, double t, uint32_t step_index) const;
+  // Throws PluginError when the plugin wrote into the canary after its error buffer.
+  void check_error_guard(const char* call) const;
+  [[nodiscard]] const void* guard_page() const;
+  [[nodiscard]] size_t guard_size() const;
 
   void* handle_ = nullptr;
   const usvsim_controller_descriptor* descriptor_ = nullptr;
@@ -93,7 +118,9 @@ class ControllerPlugin {
   std::string name_;
   std::string description_;
   usvsim_controller_input in_{};
-  char err_[1024] = {};
+  char* err_ = nullptr;         // kPluginErrorBufferSize bytes inside err_region_
+  void* err_region_ = nullptr;  // mmap: buffer + canary, then a PROT_NONE guard page
+  size_t err_region_size_ = 0;
 };
 
 }  // namespace usvsim

@@ -1,0 +1,507 @@
+#include "usvsim/isolation.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "usvsim/plugin_host.hpp"
+#include "usvsim/telemetry.hpp"
+
+namespace usvsim {
+
+namespace {
+
+// Shared between the parent and one child (MAP_SHARED, one per run).
+struct ChildSlot {
+  PluginCallMarker marker;
+  volatile double t;
+  volatile uintptr_t fault_addr;
+  volatile sig_atomic_t faulted;
+};
+
+volatile sig_atomic_t g_interrupt = 0;
+bool g_was_interrupted = false;
+ChildSlot* g_child_slot = nullptr;  // in a child: its slot
+constexpr int kChildTimeoutExit = 124;
+
+void on_interrupt(int) { g_interrupt = 1; }
+
+// Child: a fatal signal. Records the fault address, writes the buffered telemetry rows,
+// then dies of the same signal (default action), so the parent sees the real cause.
+void on_fatal(int sig, siginfo_t* info, void*) {
+  if (g_child_slot != nullptr && info != nullptr) {
+    g_child_slot->fault_addr = reinterpret_cast<uintptr_t>(info->si_addr);
+    g_child_slot->faulted = 1;
+  }
+  TelemetryWriter::flush_all_from_signal();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);  // blocked until the handler returns; a hardware fault simply re-faults
+}
+
+// Child: the watchdog's SIGTERM. Keep the rows, then stop.
+void on_child_term(int) {
+  TelemetryWriter::flush_all_from_signal();
+  _exit(kChildTimeoutExit);
+}
+
+// Child: a plugin called exit().
+void on_child_exit() { TelemetryWriter::flush_all_from_signal(); }
+
+char g_altstack[1 << 16];
+
+void child_setup(ChildSlot* slot) {
+  g_child_slot = slot;
+  prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the batch
+  setpgid(0, 0);                     // the parent decides what a terminal Ctrl-C does
+  stack_t ss{};
+  ss.ss_sp = g_altstack;
+  ss.ss_size = sizeof(g_altstack);
+  sigaltstack(&ss, nullptr);  // a stack overflow in a plugin still reaches on_fatal
+  struct sigaction sa {};
+  sa.sa_sigaction = on_fatal;
+  sa.sa_flags = SA_SIGINFO | SA_ONSTACK;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS})
+    sigaction(sig, &sa, nullptr);
+  struct sigaction st {};
+  st.sa_handler = on_child_term;
+  sigemptyset(&st.sa_mask);
+  sigaction(SIGTERM, &st, nullptr);
+  signal(SIGINT, SIG_IGN);
+  signal(SIGPIPE, SIG_DFL);
+  std::atexit(on_child_exit);
+  set_plugin_call_marker(&slot->marker);
+}
+
+// ---- RunResult over the pipe: raw bytes, so the parent gets the child's doubles bitwise.
+void put_raw(std::string& s, const void* p, size_t n) { s.append(static_cast<const char*>(p), n); }
+template <class T>
+void put(std::string& s, const T& v) {
+  put_raw(s, &v, sizeof(v));
+}
+void put_str(std::string& s, const std::string& v) {
+  put<uint64_t>(s, v.size());
+  s += v;
+}
+
+struct Reader {
+  const std::string& s;
+  size_t pos = 0;
+  void raw(void* p, size_t n) {
+    if (pos + n > s.size()) throw std::runtime_error("truncated result");
+    std::memcpy(p, s.data() + pos, n);
+    pos += n;
+  }
+  template <class T>
+  T get() {
+    T v{};
+    raw(&v, sizeof(v));
+    return v;
+  }
+  std::string str() {
+    const auto n = get<uint64_t>();
+    if (n > s.size() - pos) throw std::runtime_error("truncated result");
+    std::string v = s.substr(pos, n);
+    pos += n;
+    return v;
+  }
+};
+
+constexpr uint64_t kMagic = 0x75737673696d5231ull;  // "usvsimR1"
+
+std::string encode(const RunResult& r) {
+  std::string s;
+  put(s, kMagic);
+  put_str(s, r.scenario);
+  put_str(s, r.controller);
+  put(s, r.seed);
+  put(s, r.sim_time_s);
+  put(s, r.wall_time_s);
+  put(s, r.real_time_factor);
+  const RunMetrics& m = r.metrics;
+  for (double v : {m.rms_xte_m, m.max_xte_m, m.battery_Ah, m.completion_time_s, m.control_effort_Ns,
+                   m.energy_Wh, m.path_time_s})
+    put(s, v);
+  put<uint64_t>(s, m.saturation_fraction.size());
+  for (double v : m.saturation_fraction) put(s, v);
+  put(s, m.collisions);
+  put<uint8_t>(s, m.completed ? 1 : 0);
+  put<uint8_t>(s, r.completed ? 1 : 0);
+  put<uint8_t>(s, r.failed ? 1 : 0);
+  put_str(s, r.failure_reason);
+  put(s, kMagic);
+  return s;
+}
+
+RunResult decode(const std::string& s) {
+  Reader rd{s};
+  if (rd.get<uint64_t>() != kMagic) throw std::runtime_error("bad result header");
+  RunResult r;
+  r.scenario = rd.str();
+  r.controller = rd.str();
+  r.seed = rd.get<uint64_t>();
+  r.sim_time_s = rd.get<double>();
+  r.wall_time_s = rd.get<double>();
+  r.real_time_factor = rd.get<double>();
+  RunMetrics& m = r.metrics;
+  for (double* v : {&m.rms_xte_m, &m.max_xte_m, &m.battery_Ah, &m.completion_time_s,
+                    &m.control_effort_Ns, &m.energy_Wh, &m.path_time_s})
+    *v = rd.get<double>();
+  const auto n = rd.get<uint64_t>();
+  if (n > 64) throw std::runtime_error("bad result");
+  m.saturation_fraction.resize(n);
+  for (auto& v : m.saturation_fraction) v = rd.get<double>();
+  m.collisions = rd.get<int>();
+  m.completed = rd.get<uint8_t>() != 0;
+  r.completed = rd.get<uint8_t>() != 0;
+  r.failed = rd.get<uint8_t>() != 0;
+  r.failure_reason = rd.str();
+  if (rd.get<uint64_t>() != kMagic || rd.pos != s.size()) throw std::runtime_error("bad result");
+  return r;
+}
+
+bool write_fully(int fd, const char* p, size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<size_t>(w);
+  }
+  return true;
+}
+
+std::string signal_name(int sig) {
+  const char* abbrev = sigabbrev_np(sig);
+  return abbrev != nullptr ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
+}
+
+std::string at_time(const ChildSlot& slot) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "at t = %.2f s", static_cast<double>(slot.t));
+  return buf;
+}
+
+std::string cstr(const char* p, size_t n) { return std::string(p, strnlen(p, n)); }
+
+// "plugin NAME (CALL)" when the child was inside a plugin call, else "".
+std::string in_plugin(const ChildSlot& slot) {
+  if (!slot.marker.active) return "";
+  return "plugin " + cstr(slot.marker.plugin, sizeof(slot.marker.plugin)) + ": ";
+}
+std::string plugin_call(const ChildSlot& slot) {
+  return cstr(slot.marker.call, sizeof(slot.marker.call));
+}
+
+// Why a child that gave no result ended.
+std::string death_reason(const ChildSlot& slot, int status) {
+  std::string why;
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (slot.marker.active) {
+      why = in_plugin(slot) + signal_name(sig) + " in " + plugin_call(slot) + " " + at_time(slot);
+      const uintptr_t a = slot.fault_addr;
+      if (slot.faulted && sig == SIGSEGV && a >= slot.marker.guard_lo && a < slot.marker.guard_hi &&
+          slot.marker.guard_hi > slot.marker.guard_lo) {
+        why += " (wrote past the end of its error buffer, err_len = " +
+               std::to_string(kPluginErrorBufferSize) + " bytes)";
+      }
+    } else {
+      why = "run process killed by " + signal_name(sig) + " " + at_time(slot);
+    }
+  } else if (WIFEXITED(status)) {
+    const int code = WEXITSTATUS(status);
+    if (slot.marker.active) {
+      why = in_plugin(slot) + "called exit(" + std::to_string(code) + ") in " + plugin_call(slot) +
+            " " + at_time(slot);
+    } else {
+      why = "run process exited with status " + std::to_string(code) + " without a result " +
+            at_time(slot);
+    }
+  } else {
+    why = "run process ended abnormally " + at_time(slot);
+  }
+  return why;
+}
+
+struct Child {
+  size_t index = 0;
+  pid_t pid = -1;
+  int fd = -1;  // result pipe; -1 after EOF
+  std::string data;
+  std::chrono::steady_clock::time_point deadline, kill_at;
+  bool timed_out = false, killed = false;
+};
+
+void finalise(const IsolatedRun& run, const RunResult& r) {
+  if (run.out_dir.empty()) return;
+  if (run.telemetry) truncate_to_last_line(run.out_dir / "telemetry.csv");
+  try {
+    std::filesystem::create_directories(run.out_dir);
+    write_summary_json(r, run.out_dir / "summary.json");
+  } catch (const std::exception&) {
+  }
+}
+
+}  // namespace
+
+void truncate_to_last_line(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDWR | O_CLOEXEC);
+  if (fd < 0) return;
+  off_t end = lseek(fd, 0, SEEK_END);
+  char buf[4096];
+  off_t keep = 0;
+  while (end > 0) {
+    const off_t start = std::max<off_t>(0, end - static_cast<off_t>(sizeof(buf)));
+    const ssize_t n = pread(fd, buf, static_cast<size_t>(end - start), start);
+    if (n <= 0) break;
+    const void* nl = memrchr(buf, '\n', static_cast<size_t>(n));
+    if (nl != nullptr) {
+      keep = start + (static_cast<const char*>(nl) - buf) + 1;
+      break;
+    }
+    end = start;
+  }
+  if (ftruncate(fd, keep) != 0) {
+    // nothing better to do: the reason in summary.json still says what happened
+  }
+  ::close(fd);
+}
+
+RunResult run_probed(std::shared_ptr<const Model> model, const RunOptions& options,
+                     volatile double* sim_time) {
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(std::move(model), options);
+  } catch (const std::exception& e) {
+    RunResult r;
+    r.failed = true;
+    r.failure_reason = e.what();
+    return r;
+  }
+  while (!sim->done()) {
+    *sim_time = sim->time();
+    sim->step();
+  }
+  *sim_time = sim->time();
+  return sim->finish();
+}
+
+bool isolation_interrupted() { return g_was_interrupted; }
+
+std::vector<IsolatedResult> run_isolated(const std::vector<IsolatedRun>& runs,
+                                         const IsolationOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const size_t n = runs.size();
+  std::vector<IsolatedResult> results(n);
+  g_interrupt = 0;
+  g_was_interrupted = false;
+  if (n == 0) return results;
+  const size_t bytes = sizeof(ChildSlot) * n;
+  void* mem = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (mem == MAP_FAILED) throw std::runtime_error(std::string("mmap: ") + std::strerror(errno));
+  auto* slots = static_cast<ChildSlot*>(mem);
+  std::memset(mem, 0, bytes);
+
+  struct sigaction sa {
+  }, old_int{}, old_term{};
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  std::fflush(nullptr);  // nothing buffered in stdio is written twice
+
+  const unsigned jobs = std::max(1u, options.jobs);
+  std::vector<Child> running;
+  size_t next = 0;
+  auto done = [&](size_t i, RunResult r) {
+    results[i].result = std::move(r);
+    if (options.on_done) options.on_done(i, results[i].result);
+  };
+  const auto timeout =
+      std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options.timeout_s));
+
+  while ((next < n && !g_interrupt) || !running.empty()) {
+    while (!g_interrupt && next < n && running.size() < jobs) {
+      const size_t i = next++;
+      int fds[2];
+      if (pipe2(fds, O_CLOEXEC) != 0) {
+        RunResult r;
+        r.failed = true;
+        r.failure_reason = std::string("cannot create a pipe: ") + std::strerror(errno);
+        done(i, r);
+        continue;
+      }
+      const pid_t pid = fork();
+      if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        RunResult r;
+        r.failed = true;
+        r.failure_reason = std::string("cannot fork: ") + std::strerror(errno);
+        done(i, r);
+        continue;
+      }
+      if (pid == 0) {
+        ::close(fds[0]);
+        child_setup(&slots[i]);
+        RunResult r;
+        try {
+          r = runs[i].body(&slots[i].t);
+        } catch (const std::exception& e) {
+          r.failed = true;
+          r.failure_reason = e.what();
+        } catch (...) {
+          r.failed = true;
+          r.failure_reason = "unknown exception";
+        }
+        const std::string msg = encode(r);
+        _exit(write_fully(fds[1], msg.data(), msg.size()) ? 0 : 3);
+      }
+      ::close(fds[1]);
+      Child c;
+      c.index = i;
+      c.pid = pid;
+      c.fd = fds[0];
+      c.deadline = options.timeout_s > 0.0 ? clock::now() + timeout : clock::time_point::max();
+      running.push_back(std::move(c));
+    }
+    if (g_interrupt) {
+      for (auto& c : running) {
+        if (!c.killed) kill(c.pid, SIGKILL);
+        c.killed = true;
+      }
+    }
+    // Wait for output, an exit or a deadline.
+    std::vector<pollfd> pfds;
+    bool reap_pending = false;
+    auto wake = clock::time_point::max();
+    for (const auto& c : running) {
+      if (c.fd >= 0) {
+        pfds.push_back({c.fd, POLLIN, 0});
+      } else {
+        reap_pending = true;
+      }
+      wake = std::min(wake, c.timed_out ? c.kill_at : c.deadline);
+    }
+    int wait_ms = 1000;
+    if (reap_pending || g_interrupt) wait_ms = 5;
+    if (wake != clock::time_point::max()) {
+      const auto ms =
+          std::chrono::duration_cast<std::chrono::milliseconds>(wake - clock::now()).count();
+      wait_ms = static_cast<int>(std::clamp<int64_t>(ms + 1, 0, wait_ms));
+    }
+    if (!pfds.empty() || wait_ms > 0) poll(pfds.data(), pfds.size(), wait_ms);
+    for (auto& c : running) {
+      if (c.fd < 0) continue;
+      char buf[4096];
+      for (;;) {
+        pollfd p{c.fd, POLLIN, 0};
+        if (poll(&p, 1, 0) <= 0) break;
+        const ssize_t k = ::read(c.fd, buf, sizeof(buf));
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) {
+          ::close(c.fd);
+          c.fd = -1;
+          break;
+        }
+        c.data.append(buf, static_cast<size_t>(k));
+      }
+    }
+    const auto now = clock::now();
+    for (auto& c : running) {
+      if (!c.timed_out && now >= c.deadline) {
+        c.timed_out = true;
+        kill(c.pid, SIGTERM);  // the child keeps its telemetry rows, then exits
+        c.kill_at = now + std::chrono::seconds(1);
+      } else if (c.timed_out && !c.killed && now >= c.kill_at) {
+        kill(c.pid, SIGKILL);
+        c.killed = true;
+      }
+    }
+    // Reap the children that have exited.
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      const pid_t w = waitpid(it->pid, &status, WNOHANG);
+      if (w != it->pid) {
+        ++it;
+        continue;
+      }
+      if (it->fd >= 0) {  // drain what is left
+        char buf[4096];
+        ssize_t k;
+        while ((k = ::read(it->fd, buf, sizeof(buf))) > 0)
+          it->data.append(buf, static_cast<size_t>(k));
+        ::close(it->fd);
+      }
+      const size_t i = it->index;
+      const ChildSlot& slot = slots[i];
+      RunResult r;
+      bool ok = false;
+      if (!it->timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0 && !it->data.empty()) {
+        try {
+          r = decode(it->data);
+          ok = true;
+        } catch (const std::exception&) {
+        }
+      }
+      if (!ok) {
+        r = RunResult{};
+        r.scenario = runs[i].scenario;
+        r.controller = runs[i].controller;
+        r.failed = true;
+        r.sim_time_s = slot.t;
+        if (g_interrupt && !it->timed_out) {
+          results[i].interrupted = true;
+          r.failure_reason = "interrupted " + at_time(slot);
+        } else if (it->timed_out) {
+          char buf[64];
+          std::snprintf(buf, sizeof(buf), "timeout after %g s ", options.timeout_s);
+          r.failure_reason = buf + at_time(slot);
+          if (slot.marker.active) {
+            r.failure_reason += " (in plugin " +
+                                cstr(slot.marker.plugin, sizeof(slot.marker.plugin)) + " " +
+                                plugin_call(slot) + ")";
+          }
+        } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !it->data.empty()) {
+          r.failure_reason = "garbled result from the run process " + at_time(slot);
+        } else {
+          r.failure_reason = death_reason(slot, status);
+        }
+        finalise(runs[i], r);
+      }
+      it = running.erase(it);
+      if (results[i].interrupted) {
+        results[i].result = r;
+      } else {
+        done(i, std::move(r));
+      }
+    }
+  }
+  if (g_interrupt) {
+    g_was_interrupted = true;
+    for (size_t i = next; i < n; ++i) {
+      results[i].interrupted = true;
+      results[i].result.failed = true;
+      results[i].result.failure_reason = "interrupted before it started";
+    }
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  munmap(mem, bytes);
+  return results;
+}
+
+}  // namespace usvsim

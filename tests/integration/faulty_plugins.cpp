@@ -1,0 +1,168 @@
+// Containment of faulty controller plugins (tests/plugins/faulty_plugin.c): each fault gives
+// a failed run whose reason names the plugin and the fault, a telemetry.csv of complete
+// lines, and a summary.json with completed: false; in `bench` the other runs complete and
+// the report is written. Drives the CLI, as a user would.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+const fs::path kSrc = USVSIM_SOURCE_DIR;
+const fs::path kBin = USVSIM_BINARY_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fs::path tmp(const std::string& name) {
+  fs::path d = fs::path(USVSIM_TEST_TMP) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs the CLI; returns its exit status (-1 when it did not exit normally).
+int usvsim(const std::string& args, const fs::path& log) {
+  const std::string cmd = "USVSIM_PLUGIN_PATH=" + (kBin / "lib").string() + ":" +
+                          (kBin / "tests/plugins").string() + " " + (kBin / "bin/usvsim").string() +
+                          " " + args + " > " + log.string() + " 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+// Every line complete (ends with '\n') with as many fields as the header; returns the
+// number of data rows, or -1 when malformed.
+int wellformed_rows(const fs::path& csv) {
+  const std::string s = slurp(csv);
+  if (s.empty() || s.back() != '\n') return -1;
+  std::istringstream in(s);
+  std::string line;
+  std::getline(in, line);
+  const auto fields = std::count(line.begin(), line.end(), ',');
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (std::count(line.begin(), line.end(), ',') != fields) return -1;
+    ++rows;
+  }
+  return rows;
+}
+
+fs::path scenario_with(const fs::path& dir, const std::string& plugin) {
+  const fs::path f = dir / (plugin + ".yaml");
+  std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()
+                   << "\nname: " << plugin << "\ncontroller: {plugin: " << plugin << "}\n";
+  return f;
+}
+
+struct Fault {
+  const char* plugin;
+  const char* reason;  // expected in the failure reason
+};
+
+class FaultyPlugin : public ::testing::TestWithParam<Fault> {};
+
+TEST_P(FaultyPlugin, RunFailsWithReasonAndKeepsWellFormedTelemetry) {
+  const Fault f = GetParam();
+  const fs::path dir = tmp(std::string("run_") + f.plugin);
+  const fs::path sc = scenario_with(dir, f.plugin);
+  const int rc =
+      usvsim("run " + sc.string() + " --duration 10 --timeout 3 --out " + (dir / "out").string(),
+             dir / "log.txt");
+  const std::string log = slurp(dir / "log.txt");
+  EXPECT_EQ(rc, 1) << log;
+  EXPECT_THAT(log, HasSubstr(f.reason));
+  const auto j = nlohmann::json::parse(slurp(dir / "out/summary.json"));
+  EXPECT_FALSE(j["completed"].get<bool>());
+  EXPECT_TRUE(j["failed"].get<bool>());
+  EXPECT_THAT(j["failure_reason"].get<std::string>(), HasSubstr(f.reason));
+  if (std::string(f.plugin) == "faulty_ctor") {
+    EXPECT_FALSE(fs::exists(dir / "out/telemetry.csv"));  // it never got to the first row
+  } else {
+    // Telemetry at 10 Hz from t = 0 up to the fault at t = 3 s: every row kept.
+    const int rows = wellformed_rows(dir / "out/telemetry.csv");
+    EXPECT_GE(rows, 30) << slurp(dir / "out/telemetry.csv").substr(0, 400);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Faults, FaultyPlugin,
+    ::testing::Values(
+        Fault{"faulty_segv", "plugin faulty_segv: SIGSEGV in step at t = 3.00 s"},
+        Fault{"faulty_abort", "plugin faulty_abort: SIGABRT in step at t = 3.00 s"},
+        Fault{"faulty_exit0", "plugin faulty_exit0: called exit(0) in step at t = 3.00 s"},
+        Fault{"faulty_hang", "timeout after 3 s at t = 3.00 s (in plugin faulty_hang step)"},
+        Fault{"faulty_nan_diag", "returned a non-finite diagnostic 'faulty.e' (nan)"},
+        Fault{"faulty_err_overrun",
+              "wrote past the end of its error buffer (err_len = 1024 bytes) in step"},
+        Fault{"faulty_err_overrun_big",
+              "plugin faulty_err_overrun_big: SIGSEGV in step at t = 3.00 s (wrote past the end of "
+              "its error buffer"},
+        Fault{"faulty_ctor", "plugin usvsim_controller_faulty_ctor.so: SIGSEGV in dlopen"}),
+    [](const ::testing::TestParamInfo<Fault>& p) { return std::string(p.param.plugin); });
+
+TEST(FaultyPluginBench, OtherRunsCompleteAndTheReportIsWritten) {
+  const fs::path dir = tmp("bench");
+  const char* faults[] = {
+      "faulty_segv",     "faulty_abort",       "faulty_exit0",           "faulty_hang",
+      "faulty_nan_diag", "faulty_err_overrun", "faulty_err_overrun_big", "faulty_ctor"};
+  std::ofstream suite(dir / "suite.yaml");
+  suite << "name: faulty\nrepetitions: 1\nseed: 1\ncases:\n  - {name: calm, scenario: "
+        << (kSrc / "scenarios/paper/calm.yaml").string()
+        << "}\ncontrollers:\n  - {name: adrc, file: "
+        << (kSrc / "scenarios/paper/controllers/adrc.yaml").string() << "}\n";
+  for (const char* f : faults) {
+    std::ofstream(dir / (std::string(f) + ".yaml")) << "controller: {plugin: " << f << "}\n";
+    suite << "  - {name: " << f << ", file: " << (dir / (std::string(f) + ".yaml")).string()
+          << "}\n";
+  }
+  suite.close();
+  const int rc =
+      usvsim("bench " + (dir / "suite.yaml").string() +
+                 " --duration 10 --timeout 3 --jobs 2 --no-figures --out " + (dir / "out").string(),
+             dir / "log.txt");
+  EXPECT_EQ(rc, 1) << slurp(dir / "log.txt");  // runs failed
+  const std::string results = slurp(dir / "out/results.csv");
+  ASSERT_FALSE(results.empty()) << slurp(dir / "log.txt");
+  EXPECT_TRUE(fs::exists(dir / "out/summary.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/report.md"));
+  std::istringstream in(results);
+  std::string line;
+  std::getline(in, line);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (line.rfind("calm,adrc,", 0) == 0) {
+      EXPECT_THAT(line, HasSubstr(",0,,runs/")) << line;  // not failed, no reason
+    } else {
+      EXPECT_THAT(line, HasSubstr(",0,1,")) << line;  // failed
+    }
+  }
+  EXPECT_EQ(rows, 9);
+  EXPECT_THAT(results, HasSubstr("plugin faulty_segv: SIGSEGV in step at t = 3.00 s"));
+  EXPECT_THAT(results, HasSubstr("timeout after 3 s"));
+  EXPECT_THAT(results, HasSubstr("plugin faulty_exit0: called exit(0)"));
+  EXPECT_THAT(slurp(dir / "out/report.md"), HasSubstr("## Failed runs"));
+  for (const char* f : faults) {
+    if (std::string(f) == "faulty_ctor") continue;
+    EXPECT_GE(wellformed_rows(dir / "out/runs/calm" / f / "rep0/telemetry.csv"), 30) << f;
+    const auto j = nlohmann::json::parse(slurp(dir / "out/runs/calm" / f / "rep0/summary.json"));
+    EXPECT_FALSE(j["completed"].get<bool>()) << f;
+  }
+}
+
+}  // namespace
