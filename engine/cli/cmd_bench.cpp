@@ -55,7 +55,7 @@ bool render_videos(const usvsim::SuiteSpec& suite, const BenchArgs& a,
       auto spec = usvsim::load_scenario(c.scenario, {it->file});
       spec.seed = suite.seed;
       usvsim::render::RenderRunOptions ro;
-      ro.mp4 = dir / (c.name + ".mp4");
+      ro.mp4 = dir / (usvsim::safe_file_component(c.name) + ".mp4");
       ro.duration = a.video_duration;
       auto model = usvsim::compile(spec);
       usvsim::render::apply_scenario_camera(*model, ro.render.camera);

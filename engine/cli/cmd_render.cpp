@@ -16,6 +16,7 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "usvsim/bench.hpp"
 #include "usvsim/model.hpp"
 #include "usvsim/render/render_run.hpp"
 
@@ -104,7 +105,10 @@ usvsim::cli::CommandRegistrar reg{
         ro.mp4 = a->out;
         ro.frames = a->frames;
         if (ro.mp4.empty() && ro.frames.empty())
-          ro.mp4 = (model->spec.name.empty() ? std::string("run") : model->spec.name) + ".mp4";
+          // In the current folder, under the scenario's name made safe (no '/', "..", NUL).
+          ro.mp4 = (model->spec.name.empty() ? std::string("run")
+                                             : usvsim::safe_file_component(model->spec.name)) +
+                   ".mp4";
         if (!ro.mp4.empty() && (ro.render.width % 2 != 0 || ro.render.height % 2 != 0)) {
           std::fprintf(stderr,
                        "usvsim render: --size %s: MP4 (yuv420p) needs an even width and height\n",

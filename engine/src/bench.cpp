@@ -25,6 +25,17 @@ std::string fmt(double v, int precision = 6) {
   return os.str();
 }
 
+// A text field of a CSV row: quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (const char c : v) {
+    q += c;
+    if (c == '"') q += '"';
+  }
+  return q + '"';
+}
+
 struct Stat {
   double mean = 0.0, min = 0.0, max = 0.0;
   int n = 0;
@@ -99,8 +110,48 @@ std::string change_pct(const Stat& value, const Stat& baseline) {
 
 }  // namespace
 
+std::string safe_file_component(const std::string& name) {
+  std::string s;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    s += ok ? c : '_';
+    if (s.size() == 100) break;
+  }
+  if (s.empty()) s = "_";
+  if (s.front() == '.') s.front() = '_';
+  return s;
+}
+
+namespace {
+
+// Folder names for a list of names: sanitised, and made unique ("_2", "_3", ...) when two
+// different names sanitise to the same folder.
+std::map<std::string, std::string> folder_names(const std::vector<std::string>& names) {
+  std::map<std::string, std::string> out;
+  std::vector<std::string> used;
+  for (const auto& n : names) {
+    if (out.count(n) != 0) continue;
+    std::string f = safe_file_component(n);
+    const std::string stem = f;
+    for (int k = 2; std::find(used.begin(), used.end(), f) != used.end(); ++k) {
+      f = stem + "_" + std::to_string(k);
+    }
+    used.push_back(f);
+    out[n] = f;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& options) {
   std::vector<BenchRun> runs;
+  std::vector<std::string> case_names, ctrl_names;
+  for (const auto& c : suite.cases) case_names.push_back(c.name);
+  for (const auto& c : suite.controllers) ctrl_names.push_back(c.name);
+  const auto case_dirs = folder_names(case_names);
+  const auto ctrl_dirs = folder_names(ctrl_names);
   const int reps = options.repeats.value_or(suite.repetitions);
   for (const auto& c : suite.cases) {
     for (const auto& ctrl : suite.controllers) {
@@ -114,7 +165,8 @@ std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& opt
         r.seed = suite.seed + static_cast<uint64_t>(i);
         r.scenario = c.scenario;
         r.controller_file = ctrl.file;
-        r.run_dir = options.out_dir / "runs" / c.name / ctrl.name / ("rep" + std::to_string(i));
+        r.run_dir = options.out_dir / "runs" / case_dirs.at(c.name) / ctrl_dirs.at(ctrl.name) /
+                    ("rep" + std::to_string(i));
         runs.push_back(std::move(r));
       }
     }
@@ -249,10 +301,10 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     f << ",collisions,completed,failed,reason,run_dir\n";
     for (const auto& r : report.runs) {
       const auto& m = r.result.metrics;
-      f << r.case_name << ',' << r.controller_name << ',' << r.repetition << ',' << r.seed << ','
-        << fmt(m.rms_xte_m, 9) << ',' << fmt(m.max_xte_m, 9) << ',' << fmt(m.battery_Ah, 9) << ','
-        << fmt(m.energy_Wh, 9) << ',' << fmt(m.completion_time_s, 9) << ','
-        << fmt(m.control_effort_Ns, 9);
+      f << csv_field(r.case_name) << ',' << csv_field(r.controller_name) << ',' << r.repetition
+        << ',' << r.seed << ',' << fmt(m.rms_xte_m, 9) << ',' << fmt(m.max_xte_m, 9) << ','
+        << fmt(m.battery_Ah, 9) << ',' << fmt(m.energy_Wh, 9) << ',' << fmt(m.completion_time_s, 9)
+        << ',' << fmt(m.control_effort_Ns, 9);
       for (size_t i = 0; i < n_thr; ++i) {
         f << ',' << (i < m.saturation_fraction.size() ? fmt(m.saturation_fraction[i], 9) : "");
       }
@@ -260,8 +312,8 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
       std::replace(reason.begin(), reason.end(), ',', ';');
       std::replace(reason.begin(), reason.end(), '\n', ' ');
       f << ',' << m.collisions << ',' << (r.result.completed ? 1 : 0) << ','
-        << (r.result.failed ? 1 : 0) << ',' << reason << ','
-        << std::filesystem::relative(r.run_dir, options.out_dir).string() << '\n';
+        << (r.result.failed ? 1 : 0) << ',' << csv_field(reason) << ','
+        << csv_field(std::filesystem::relative(r.run_dir, options.out_dir).string()) << '\n';
     }
   }
   const auto groups = group_runs(report);
@@ -276,7 +328,8 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     for (const auto& g : groups) {
       int failed = 0;
       for (const auto* r : g.runs) failed += r->result.failed ? 1 : 0;
-      f << g.case_name << ',' << g.controller << ',' << g.runs.size() << ',' << failed;
+      f << csv_field(g.case_name) << ',' << csv_field(g.controller) << ',' << g.runs.size() << ','
+        << failed;
       const Group* b = baseline_of(groups, g);
       for (const auto& md : kMetrics) {
         const Stat s = group_stat(g, md.fn);

@@ -236,15 +236,6 @@ std::string death_reason(const ChildSlot& slot, int status) {
   return why;
 }
 
-struct Child {
-  size_t index = 0;
-  pid_t pid = -1;
-  int fd = -1;  // result pipe; -1 after EOF
-  std::string data;
-  std::chrono::steady_clock::time_point deadline, kill_at;
-  bool timed_out = false, killed = false;
-};
-
 void finalise(const IsolatedRun& run, const RunResult& r) {
   if (run.out_dir.empty()) return;
   if (run.telemetry) truncate_to_last_line(run.out_dir / "telemetry.csv");
@@ -309,7 +300,8 @@ std::vector<IsolatedResult> run_isolated(const std::vector<IsolatedRun>& runs,
   g_interrupt = 0;
   g_was_interrupted = false;
   if (n == 0) return results;
-  const size_t bytes = sizeof(ChildSlot) * n;
+  const unsigned jobs = static_cast<unsigned>(std::min<size_t>(std::max(1u, options.jobs), n));
+  const size_t bytes = sizeof(ChildSlot) * jobs;
   void* mem = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (mem == MAP_FAILED) throw std::runtime_error(std::string("mmap: ") + std::strerror(errno));
   auto* slots = static_cast<ChildSlot*>(mem);
@@ -323,43 +315,64 @@ std::vector<IsolatedResult> run_isolated(const std::vector<IsolatedRun>& runs,
   sigaction(SIGTERM, &sa, &old_term);
   std::fflush(nullptr);  // nothing buffered in stdio is written twice
 
-  const unsigned jobs = std::max(1u, options.jobs);
-  std::vector<Child> running;
-  size_t next = 0;
+  // A pool of `jobs` worker processes, each running one run after another (as a worker
+  // thread would: the cost of a fork is paid once per worker, not per run). A worker that
+  // dies takes only its current run with it and is replaced.
+  struct Worker {
+    pid_t pid = -1;
+    int to = -1, from = -1;  // run indices to the worker; framed results back
+    std::string data;
+    bool busy = false, timed_out = false, killed = false;
+    size_t index = 0;
+    clock::time_point deadline = clock::time_point::max(), kill_at = clock::time_point::max();
+  };
+  std::vector<Worker> workers(jobs);
+  size_t next = 0, finished = 0;
   auto done = [&](size_t i, RunResult r) {
     results[i].result = std::move(r);
+    ++finished;
     if (options.on_done) options.on_done(i, results[i].result);
   };
   const auto timeout =
       std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options.timeout_s));
 
-  while ((next < n && !g_interrupt) || !running.empty()) {
-    while (!g_interrupt && next < n && running.size() < jobs) {
-      const size_t i = next++;
-      int fds[2];
-      if (pipe2(fds, O_CLOEXEC) != 0) {
-        RunResult r;
-        r.failed = true;
-        r.failure_reason = std::string("cannot create a pipe: ") + std::strerror(errno);
-        done(i, r);
-        continue;
+  auto spawn = [&](size_t w) -> bool {
+    int to[2], from[2];
+    if (pipe2(to, O_CLOEXEC) != 0) return false;
+    if (pipe2(from, O_CLOEXEC) != 0) {
+      ::close(to[0]);
+      ::close(to[1]);
+      return false;
+    }
+    std::memset(&slots[w], 0, sizeof(ChildSlot));
+    const pid_t pid = fork();
+    if (pid < 0) {
+      for (int fd : {to[0], to[1], from[0], from[1]}) ::close(fd);
+      return false;
+    }
+    if (pid == 0) {
+      for (const auto& o : workers) {  // the other workers' pipes are not ours
+        if (o.to >= 0) ::close(o.to);
+        if (o.from >= 0) ::close(o.from);
       }
-      const pid_t pid = fork();
-      if (pid < 0) {
-        ::close(fds[0]);
-        ::close(fds[1]);
-        RunResult r;
-        r.failed = true;
-        r.failure_reason = std::string("cannot fork: ") + std::strerror(errno);
-        done(i, r);
-        continue;
-      }
-      if (pid == 0) {
-        ::close(fds[0]);
-        child_setup(&slots[i]);
+      ::close(to[1]);
+      ::close(from[0]);
+      child_setup(&slots[w]);
+      for (;;) {
+        uint64_t i = 0;
+        size_t got = 0;
+        while (got < sizeof(i)) {
+          const ssize_t k = ::read(to[0], reinterpret_cast<char*>(&i) + got, sizeof(i) - got);
+          if (k < 0 && errno == EINTR) continue;
+          if (k <= 0) _exit(0);  // no more runs
+          got += static_cast<size_t>(k);
+        }
+        slots[w].t = 0.0;
+        slots[w].faulted = 0;
+        slots[w].marker.active = 0;
         RunResult r;
         try {
-          r = runs[i].body(&slots[i].t);
+          r = runs[i].body(&slots[w].t);
         } catch (const std::exception& e) {
           r.failed = true;
           r.failure_reason = e.what();
@@ -367,106 +380,142 @@ std::vector<IsolatedResult> run_isolated(const std::vector<IsolatedRun>& runs,
           r.failed = true;
           r.failure_reason = "unknown exception";
         }
-        const std::string msg = encode(r);
-        _exit(write_fully(fds[1], msg.data(), msg.size()) ? 0 : 3);
+        const std::string payload = encode(r);
+        std::string msg;
+        put<uint64_t>(msg, i);
+        put<uint64_t>(msg, payload.size());
+        msg += payload;
+        if (!write_fully(from[1], msg.data(), msg.size())) _exit(3);
       }
-      ::close(fds[1]);
-      Child c;
-      c.index = i;
-      c.pid = pid;
-      c.fd = fds[0];
-      c.deadline = options.timeout_s > 0.0 ? clock::now() + timeout : clock::time_point::max();
-      running.push_back(std::move(c));
     }
+    ::close(to[0]);
+    ::close(from[1]);
+    Worker& wk = workers[w];
+    wk = Worker{};
+    wk.pid = pid;
+    wk.to = to[1];
+    wk.from = from[0];
+    return true;
+  };
+  auto fail_now = [&](size_t i, const std::string& why) {
+    RunResult r;
+    r.failed = true;
+    r.failure_reason = why;
+    done(i, r);
+  };
+
+  for (;;) {
+    // Hand out runs to idle workers (starting workers as needed).
+    for (size_t w = 0; w < jobs && !g_interrupt; ++w) {
+      Worker& wk = workers[w];
+      if (wk.busy || next >= n) continue;
+      if (wk.pid < 0 && !spawn(w)) {
+        fail_now(next++, std::string("cannot start a run process: ") + std::strerror(errno));
+        continue;
+      }
+      const uint64_t i = next++;
+      if (!write_fully(wk.to, reinterpret_cast<const char*>(&i), sizeof(i))) {
+        fail_now(i, "cannot hand the run to its process");
+        continue;
+      }
+      wk.busy = true;
+      wk.index = i;
+      wk.timed_out = false;
+      wk.deadline = options.timeout_s > 0.0 ? clock::now() + timeout : clock::time_point::max();
+    }
+    bool any_busy = false;
+    for (const auto& wk : workers) any_busy = any_busy || wk.busy;
+    if (!any_busy && (next >= n || g_interrupt)) break;
     if (g_interrupt) {
-      for (auto& c : running) {
-        if (!c.killed) kill(c.pid, SIGKILL);
-        c.killed = true;
+      for (auto& wk : workers) {
+        if (wk.pid > 0 && !wk.killed) kill(wk.pid, SIGKILL);
+        wk.killed = true;
       }
     }
-    // Wait for output, an exit or a deadline.
+    // Wait for a result, an exit or a deadline.
     std::vector<pollfd> pfds;
-    bool reap_pending = false;
     auto wake = clock::time_point::max();
-    for (const auto& c : running) {
-      if (c.fd >= 0) {
-        pfds.push_back({c.fd, POLLIN, 0});
-      } else {
-        reap_pending = true;
-      }
-      wake = std::min(wake, c.timed_out ? c.kill_at : c.deadline);
+    for (const auto& wk : workers) {
+      if (wk.pid < 0) continue;
+      if (wk.from >= 0) pfds.push_back({wk.from, POLLIN, 0});
+      if (wk.busy) wake = std::min(wake, wk.timed_out ? wk.kill_at : wk.deadline);
     }
-    int wait_ms = 1000;
-    if (reap_pending || g_interrupt) wait_ms = 5;
+    int wait_ms = g_interrupt ? 5 : 1000;
     if (wake != clock::time_point::max()) {
       const auto ms =
           std::chrono::duration_cast<std::chrono::milliseconds>(wake - clock::now()).count();
       wait_ms = static_cast<int>(std::clamp<int64_t>(ms + 1, 0, wait_ms));
     }
-    if (!pfds.empty() || wait_ms > 0) poll(pfds.data(), pfds.size(), wait_ms);
-    for (auto& c : running) {
-      if (c.fd < 0) continue;
+    poll(pfds.data(), pfds.size(), wait_ms);
+    for (auto& wk : workers) {
+      if (wk.pid < 0 || wk.from < 0) continue;
       char buf[4096];
       for (;;) {
-        pollfd p{c.fd, POLLIN, 0};
+        pollfd p{wk.from, POLLIN, 0};
         if (poll(&p, 1, 0) <= 0) break;
-        const ssize_t k = ::read(c.fd, buf, sizeof(buf));
+        const ssize_t k = ::read(wk.from, buf, sizeof(buf));
         if (k < 0 && errno == EINTR) continue;
         if (k <= 0) {
-          ::close(c.fd);
-          c.fd = -1;
+          ::close(wk.from);
+          wk.from = -1;
           break;
         }
-        c.data.append(buf, static_cast<size_t>(k));
+        wk.data.append(buf, static_cast<size_t>(k));
+      }
+      // Complete messages: index, length, payload.
+      while (wk.data.size() >= 16) {
+        uint64_t i = 0, len = 0;
+        std::memcpy(&i, wk.data.data(), 8);
+        std::memcpy(&len, wk.data.data() + 8, 8);
+        if (wk.data.size() - 16 < len) break;
+        const std::string payload = wk.data.substr(16, len);
+        wk.data.erase(0, 16 + len);
+        if (!wk.busy || i != wk.index || wk.timed_out) continue;
+        wk.busy = false;
+        RunResult r;
+        try {
+          r = decode(payload);
+        } catch (const std::exception&) {
+          r = RunResult{};
+          r.failed = true;
+          r.failure_reason = "garbled result from the run process";
+          finalise(runs[i], r);
+        }
+        done(i, std::move(r));
       }
     }
     const auto now = clock::now();
-    for (auto& c : running) {
-      if (!c.timed_out && now >= c.deadline) {
-        c.timed_out = true;
-        kill(c.pid, SIGTERM);  // the child keeps its telemetry rows, then exits
-        c.kill_at = now + std::chrono::seconds(1);
-      } else if (c.timed_out && !c.killed && now >= c.kill_at) {
-        kill(c.pid, SIGKILL);
-        c.killed = true;
+    for (auto& wk : workers) {
+      if (!wk.busy || wk.pid < 0) continue;
+      if (!wk.timed_out && now >= wk.deadline) {
+        wk.timed_out = true;
+        kill(wk.pid, SIGTERM);  // the child keeps its telemetry rows, then exits
+        wk.kill_at = now + std::chrono::seconds(1);
+      } else if (wk.timed_out && !wk.killed && now >= wk.kill_at) {
+        kill(wk.pid, SIGKILL);
+        wk.killed = true;
       }
     }
-    // Reap the children that have exited.
-    for (auto it = running.begin(); it != running.end();) {
+    // Workers that have exited: their current run failed (or was interrupted).
+    for (size_t w = 0; w < jobs; ++w) {
+      Worker& wk = workers[w];
+      if (wk.pid < 0) continue;
       int status = 0;
-      const pid_t w = waitpid(it->pid, &status, WNOHANG);
-      if (w != it->pid) {
-        ++it;
-        continue;
-      }
-      if (it->fd >= 0) {  // drain what is left
-        char buf[4096];
-        ssize_t k;
-        while ((k = ::read(it->fd, buf, sizeof(buf))) > 0)
-          it->data.append(buf, static_cast<size_t>(k));
-        ::close(it->fd);
-      }
-      const size_t i = it->index;
-      const ChildSlot& slot = slots[i];
-      RunResult r;
-      bool ok = false;
-      if (!it->timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0 && !it->data.empty()) {
-        try {
-          r = decode(it->data);
-          ok = true;
-        } catch (const std::exception&) {
-        }
-      }
-      if (!ok) {
-        r = RunResult{};
+      if (waitpid(wk.pid, &status, WNOHANG) != wk.pid) continue;
+      if (wk.to >= 0) ::close(wk.to);
+      if (wk.from >= 0) ::close(wk.from);
+      const ChildSlot& slot = slots[w];
+      if (wk.busy) {
+        const size_t i = wk.index;
+        RunResult r;
         r.scenario = runs[i].scenario;
         r.controller = runs[i].controller;
         r.failed = true;
         r.sim_time_s = slot.t;
-        if (g_interrupt && !it->timed_out) {
+        if (g_interrupt && !wk.timed_out) {
           results[i].interrupted = true;
           r.failure_reason = "interrupted " + at_time(slot);
-        } else if (it->timed_out) {
+        } else if (wk.timed_out) {
           char buf[64];
           std::snprintf(buf, sizeof(buf), "timeout after %g s ", options.timeout_s);
           r.failure_reason = buf + at_time(slot);
@@ -475,27 +524,38 @@ std::vector<IsolatedResult> run_isolated(const std::vector<IsolatedRun>& runs,
                                 cstr(slot.marker.plugin, sizeof(slot.marker.plugin)) + " " +
                                 plugin_call(slot) + ")";
           }
-        } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !it->data.empty()) {
-          r.failure_reason = "garbled result from the run process " + at_time(slot);
         } else {
           r.failure_reason = death_reason(slot, status);
         }
         finalise(runs[i], r);
+        if (results[i].interrupted) {
+          results[i].result = r;
+        } else {
+          done(i, std::move(r));
+        }
       }
-      it = running.erase(it);
-      if (results[i].interrupted) {
-        results[i].result = r;
-      } else {
-        done(i, std::move(r));
-      }
+      wk = Worker{};
     }
   }
+  // No more runs: close the workers' inputs, so they exit, and reap them.
+  for (auto& wk : workers) {
+    if (wk.pid < 0) continue;
+    if (wk.to >= 0) ::close(wk.to);
+    if (wk.from >= 0) ::close(wk.from);
+    if (g_interrupt) kill(wk.pid, SIGKILL);
+    int status = 0;
+    while (waitpid(wk.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  (void)finished;
   if (g_interrupt) {
     g_was_interrupted = true;
-    for (size_t i = next; i < n; ++i) {
-      results[i].interrupted = true;
-      results[i].result.failed = true;
-      results[i].result.failure_reason = "interrupted before it started";
+    for (size_t i = 0; i < n; ++i) {
+      if (i >= next) {
+        results[i].interrupted = true;
+        results[i].result.failed = true;
+        results[i].result.failure_reason = "interrupted before it started";
+      }
     }
   }
   sigaction(SIGINT, &old_int, nullptr);

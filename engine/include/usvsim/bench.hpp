@@ -47,6 +47,12 @@ struct BenchReport {
   size_t planned = 0;        // runs in the plan
 };
 
+// A name from a file (suite case, controller, scenario name) as one safe path component:
+// every character outside [A-Za-z0-9._-] (slashes, NUL, spaces, non-ASCII) becomes '_', a
+// leading '.' becomes '_' (so never "." or ".." or a hidden file), empty becomes "_", and
+// it is cut to 100 characters. Output paths built from it stay inside their folder.
+std::string safe_file_component(const std::string& name);
+
 // Expands the suite into runs (applying repeats/filter), without running them.
 std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& options);
 

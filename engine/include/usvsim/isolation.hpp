@@ -1,6 +1,8 @@
-// Containment of runs: each run executes in a child process (fork of this process), so that
-// a controller plugin that crashes (SIGSEGV, abort), calls exit() or never returns costs only
-// its own run. The parent keeps a pipe per child for the result (bitwise: the same RunResult
+// Containment of runs: runs execute in worker processes (forks of this process, `jobs` at a
+// time, each running one run after another as a worker thread would, so the fork is paid
+// once per worker), so that a controller plugin that crashes (SIGSEGV, abort), calls exit()
+// or never returns costs only its own run; the dead worker is replaced. The parent keeps a
+// pair of pipes per worker (run index out, result back) (bitwise: the same RunResult
 // a run in this process would give) and a small block of shared memory where the child keeps
 // its simulation time and, through PluginCallMarker, whether it is inside a plugin call; a
 // wall-clock watchdog kills a child that runs past its timeout. A run that ends abnormally
