@@ -156,7 +156,12 @@ usvsim::cli::CommandRegistrar reg{
           return 2;
         }
         const auto report = usvsim::run_bench(suite, a->opt);
-        usvsim::write_bench_outputs(suite, a->opt, report);
+        try {
+          usvsim::write_bench_outputs(suite, a->opt, report);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "bench: %s\n", e.what());
+          return 1;
+        }
         if (report.interrupted) {
           std::fprintf(stderr,
                        "bench: interrupted: %zu of %zu runs finished; results.csv, summary.csv and "

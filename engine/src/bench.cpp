@@ -1,6 +1,7 @@
 #include "usvsim/bench.hpp"
 
 #include "usvsim/isolation.hpp"
+#include "usvsim/telemetry.hpp"
 
 #include <fnmatch.h>
 #include <unistd.h>
@@ -293,7 +294,8 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
   for (const auto& r : report.runs)
     n_thr = std::max(n_thr, r.result.metrics.saturation_fraction.size());
   {
-    std::ofstream f(options.out_dir / "results.csv");
+    const auto file = options.out_dir / "results.csv";
+    std::ostringstream f;
     f << "case,controller,repetition,seed,rms_xte_m,max_xte_m,battery_Ah,energy_Wh,completion_time_"
          "s,"
          "control_effort_Ns";
@@ -315,10 +317,12 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
         << (r.result.failed ? 1 : 0) << ',' << csv_field(reason) << ','
         << csv_field(std::filesystem::relative(r.run_dir, options.out_dir).string()) << '\n';
     }
+    write_file_checked(file, f.str());
   }
   const auto groups = group_runs(report);
   {
-    std::ofstream f(options.out_dir / "summary.csv");
+    const auto file = options.out_dir / "summary.csv";
+    std::ostringstream f;
     f << "case,controller,runs,failed";
     for (const auto& md : kMetrics) {
       f << ',' << md.name << "_mean," << md.name << "_min," << md.name << "_max," << md.name
@@ -338,9 +342,11 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
       }
       f << '\n';
     }
+    write_file_checked(file, f.str());
   }
   {
-    std::ofstream f(options.out_dir / "report.md");
+    const auto file = options.out_dir / "report.md";
+    std::ostringstream f;
     f << "# usvsim benchmark: " << suite.name << (report.interrupted ? " (interrupted)" : "")
       << "\n\n";
     if (report.interrupted) {
@@ -409,6 +415,7 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
         }
       }
     }
+    write_file_checked(file, f.str());
   }
 }
 

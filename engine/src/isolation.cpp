@@ -287,7 +287,25 @@ RunResult run_probed(std::shared_ptr<const Model> model, const RunOptions& optio
     sim->step();
   }
   *sim_time = sim->time();
-  return sim->finish();
+  try {
+    return sim->finish();
+  } catch (const std::exception& e) {  // closing the telemetry or writing summary.json
+    RunResult r;
+    r.scenario = sim->model().spec.name;
+    r.controller =
+        sim->model().spec.controller ? sim->model().spec.controller->plugin : "open-loop";
+    r.seed = sim->model().spec.seed;
+    r.sim_time_s = sim->time();
+    r.failed = true;
+    r.failure_reason = e.what();
+    if (!options.out_dir.empty()) {
+      try {
+        write_summary_json(r, options.out_dir / "summary.json");
+      } catch (const std::exception&) {
+      }
+    }
+    return r;
+  }
 }
 
 bool isolation_interrupted() { return g_was_interrupted; }

@@ -464,8 +464,7 @@ void write_summary_json(const RunResult& r, const std::filesystem::path& file) {
   j["completed"] = r.completed;
   j["failed"] = r.failed;
   if (r.failed) j["failure_reason"] = r.failure_reason;
-  std::ofstream f(file);
-  f << j.dump(2) << '\n';
+  write_file_checked(file, j.dump(2) + '\n');  // throws naming the file and errno
 }
 
 }  // namespace usvsim

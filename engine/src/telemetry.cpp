@@ -26,6 +26,28 @@ std::string errno_text(int e) {
 
 }  // namespace
 
+void write_file_checked(const std::filesystem::path& file, const std::string& text) {
+  if (file.empty()) throw std::runtime_error("cannot write a file with an empty name");
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(errno));
+  const char* p = text.data();
+  size_t n = text.size();
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w < 0) {
+      const int e = errno;
+      ::close(fd);
+      throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(e));
+    }
+    p += w;
+    n -= static_cast<size_t>(w);
+  }
+  if (::close(fd) != 0) {
+    throw std::runtime_error("cannot close " + file.string() + ": " + errno_text(errno));
+  }
+}
+
 TelemetryWriter::~TelemetryWriter() { close_quietly(); }
 
 void TelemetryWriter::write_all(const char* data, size_t n) {

@@ -13,6 +13,10 @@
 
 namespace usvsim {
 
+// Writes `text` to `file` (created or truncated) and closes it, checking every write and the
+// close; throws std::runtime_error naming the file and errno on failure.
+void write_file_checked(const std::filesystem::path& file, const std::string& text);
+
 class TelemetryWriter {
  public:
   TelemetryWriter() = default;
