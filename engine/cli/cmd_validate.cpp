@@ -66,7 +66,7 @@ usvsim::cli::CommandRegistrar reg{
             for (const auto& d : diags) std::printf("%s\n", d.str().c_str());
           }
         }
-        return failed ? 1 : 0;
+        return failed ? 2 : 0;  // the exit-code convention: 2 = bad input
       };
     }};
 

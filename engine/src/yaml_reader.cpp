@@ -1,10 +1,13 @@
 #include "usvsim/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace usvsim {
 
@@ -56,7 +59,60 @@ ConfigError::ConfigError(std::vector<Diagnostic> diags)
     : std::runtime_error(diags.empty() ? std::string("configuration error") : diags.front().str()),
       diags_(std::move(diags)) {}
 
+namespace {
+
+// Scenario, suite, vessel and map files are small (the largest shipped one is a few KiB); a
+// limit keeps a mistaken argument (a log, an image) from taking minutes and gigabytes.
+constexpr std::uintmax_t kMaxYamlBytes = 4u << 20;
+
+std::string key_text(const YAML::Node& k) {
+  return k.IsScalar() ? k.Scalar() : std::string("(non-scalar key)");
+}
+
+// yaml-cpp keeps every pair of a mapping, duplicates included, and a lookup finds the first:
+// a repeated key would be silently ignored. Records each repeat with both lines.
+void find_duplicate_keys(const YAML::Node& n, YamlFile& file, int depth = 0) {
+  if (depth > 64) return;
+  if (n.IsMap()) {
+    std::vector<std::pair<std::string, YAML::Mark>> seen;
+    for (const auto& kv : n) {
+      if (kv.first.IsScalar()) {
+        const std::string k = kv.first.Scalar();
+        const auto it =
+            std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == k; });
+        if (it != seen.end()) {
+          file.error(kv.first.Mark(), "duplicate key '" + key_text(kv.first) +
+                                          "' (first given at line " +
+                                          std::to_string(it->second.line + 1) + ")");
+        } else {
+          seen.emplace_back(k, kv.first.Mark());
+        }
+      }
+      find_duplicate_keys(kv.second, file, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) find_duplicate_keys(e, file, depth + 1);
+  }
+}
+
+}  // namespace
+
 YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path_, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    diags_.push_back({path_.string(), 0, 0, "not a regular file"});
+    return;
+  }
+  if (!ec && std::filesystem::exists(st)) {
+    const auto size = std::filesystem::file_size(path_, ec);
+    if (!ec && size > kMaxYamlBytes) {
+      diags_.push_back({path_.string(), 0, 0,
+                        "file too large (" + std::to_string(size) + " bytes; at most " +
+                            std::to_string(kMaxYamlBytes) + ")"});
+      return;
+    }
+  }
   std::ifstream in(path_);
   if (!in) {
     diags_.push_back({path_.string(), 0, 0, "cannot open file"});
@@ -65,7 +121,19 @@ YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
   std::stringstream buf;
   buf << in.rdbuf();
   try {
-    root_ = YAML::Load(buf.str());
+    const auto docs = YAML::LoadAll(buf.str());
+    if (docs.size() > 1) {
+      const YAML::Mark m = docs[1].Mark();
+      diags_.push_back(
+          {path_.string(), m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1,
+           "a second YAML document (a file holds one document; the first starts at "
+           "line " +
+               std::to_string(docs[0].Mark().is_null() ? 1 : docs[0].Mark().line + 1) + ")"});
+      return;
+    }
+    root_ = docs.empty() ? YAML::Node() : docs[0];
+    find_duplicate_keys(root_, *this);
+    if (!diags_.empty()) return;
     parsed_ = true;
   } catch (const YAML::Exception& e) {
     diags_.push_back(

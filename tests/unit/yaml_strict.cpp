@@ -1,0 +1,79 @@
+// Strict YAML reading: duplicate keys and extra documents are errors with both lines;
+// non-regular files (FIFO, /dev/zero) and oversized files are refused without hanging.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "usvsim/scenario.hpp"
+#include "usvsim/yaml_reader.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+const fs::path kSrc = USVSIM_SOURCE_DIR;
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path d = fs::path(USVSIM_TEST_TMP);
+  fs::create_directories(d);
+  std::ofstream(d / name) << text;
+  return d / name;
+}
+
+std::string first_error(const fs::path& f) {
+  try {
+    (void)usvsim::load_scenario(f);
+  } catch (const usvsim::ConfigError& e) {
+    return e.diagnostics().front().str();
+  }
+  return "";
+}
+
+const std::string kBase = "base: " + (kSrc / "scenarios/paper/calm.yaml").string() + "\n";
+
+TEST(YamlStrict, DuplicateTopLevelKeyNamesBothLines) {
+  const auto f = write("dup.yaml", kBase + "name: a\nseed: 3\nname: b\n");
+  EXPECT_EQ(first_error(f),
+            f.string() + ":4:1: error: duplicate key 'name' (first given at line 2)");
+}
+
+TEST(YamlStrict, DuplicateNestedKeyInFlowMap) {
+  const auto f = write("dup2.yaml", kBase + "environment:\n  current: {speed: 0.1, speed: 0.2}\n");
+  EXPECT_THAT(first_error(f), HasSubstr("dup2.yaml:3:25: error: duplicate key 'speed' (first given "
+                                        "at line 3)"));
+}
+
+TEST(YamlStrict, SecondDocumentIsAnError) {
+  const auto f = write("two.yaml", kBase + "name: a\n---\nname: b\n");
+  EXPECT_THAT(first_error(f), HasSubstr("two.yaml:4:1: error: a second YAML document"));
+  EXPECT_THAT(first_error(f), HasSubstr("the first starts at line 1"));
+}
+
+TEST(YamlStrict, NonRegularFilesAreRefused) {
+  EXPECT_THAT(first_error("/dev/zero"), HasSubstr("/dev/zero: error: not a regular file"));
+  const fs::path fifo = fs::path(USVSIM_TEST_TMP) / "fifo.yaml";
+  fs::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT(first_error(fifo), HasSubstr("not a regular file"));  // returns: no hang
+}
+
+TEST(YamlStrict, OversizedFileIsRefused) {
+  const auto f = write("big.yaml", kBase + "# " + std::string(5u << 20, 'x') + "\n");
+  EXPECT_THAT(first_error(f), HasSubstr("file too large"));
+}
+
+TEST(YamlStrict, ShippedScenariosStillLoad) {
+  for (const char* s : {"calm", "current", "waves", "current_waves"}) {
+    EXPECT_NO_THROW(
+        (void)usvsim::load_scenario(kSrc / "scenarios/paper" / (std::string(s) + ".yaml"),
+                                    {kSrc / "scenarios/paper/controllers/adrc.yaml"}))
+        << s;
+  }
+}
+
+}  // namespace
