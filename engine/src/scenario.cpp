@@ -91,8 +91,20 @@ void read_sensors(MapReader m, SensorSpec& s) {
 void read_mission(MapReader m, MissionSpec& ms) {
   ms.where = {m.file().path().string(), m.mark().line + 1, m.mark().column + 1, ""};
   if (m.has("map")) ms.map = m.file_path("map", false);
-  ms.route = m.string("route", ms.route);
-  if (m.has("waypoints")) {
+  // In a derived file, `route: ~` / `waypoints: ~` drop what the base gave, so that the
+  // other can replace it (scenarios/README.md).
+  const bool had_route = !ms.route.empty(), had_waypoints = !ms.waypoints.empty();
+  bool route_null = false, waypoints_null = false;
+  if (m.has("route") && m.raw("route").IsNull()) {
+    ms.route.clear();
+    route_null = true;
+  } else {
+    ms.route = m.string("route", ms.route);
+  }
+  if (m.has("waypoints") && m.raw("waypoints").IsNull()) {
+    ms.waypoints.clear();
+    waypoints_null = true;
+  } else if (m.has("waypoints")) {
     YAML::Node wps = m.raw("waypoints");
     ms.waypoints.clear();
     if (!wps.IsSequence() || wps.size() < 2) {
@@ -124,8 +136,18 @@ void read_mission(MapReader m, MissionSpec& ms) {
     }
   }
   ms.arrival_tolerance = m.number("arrival_tolerance", ms.arrival_tolerance, Range::positive("m"));
-  if (m.has("route") && m.has("waypoints")) {
+  if (m.has("route") && m.has("waypoints") && !route_null && !waypoints_null) {
     m.error("waypoints", "give either route (a name in the map) or waypoints, not both");
+  } else if (!ms.route.empty() && !ms.waypoints.empty()) {
+    // One of them came from the base: say how to replace it instead of ignoring one.
+    if (had_route && m.has("waypoints")) {
+      m.error("waypoints", "the base scenario sets route '" + ms.route +
+                               "'; write `route: ~` next to waypoints to replace it");
+    } else if (had_waypoints && m.has("route")) {
+      m.error("route",
+              "the base scenario sets waypoints; write `waypoints: ~` next to route to "
+              "replace them");
+    }
   }
   if (!ms.route.empty() && !ms.map) {
     m.error("route", "a named route needs mission.map (a harbour map file)");

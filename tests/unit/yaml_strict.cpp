@@ -67,6 +67,19 @@ TEST(YamlStrict, OversizedFileIsRefused) {
   EXPECT_THAT(first_error(f), HasSubstr("file too large"));
 }
 
+TEST(MissionOverlay, WaypointsOverABaseRouteNeedRouteNull) {
+  const auto bad = write("wp_bad.yaml", kBase + "mission: {waypoints: [[0, 0], [50, 0]]}\n");
+  EXPECT_THAT(first_error(bad),
+              HasSubstr("the base scenario sets route 'paper'; write `route: ~`"));
+  const auto good =
+      write("wp_good.yaml", kBase + "mission: {route: ~, waypoints: [[0, 0], [50, 0]]}\n");
+  const auto spec = usvsim::load_scenario(good);
+  ASSERT_TRUE(spec.mission.has_value());
+  EXPECT_TRUE(spec.mission->route.empty());
+  ASSERT_EQ(spec.mission->waypoints.size(), 2u);
+  EXPECT_EQ(spec.mission->waypoints[1].x, 50.0);
+}
+
 TEST(YamlStrict, ShippedScenariosStillLoad) {
   for (const char* s : {"calm", "current", "waves", "current_waves"}) {
     EXPECT_NO_THROW(
