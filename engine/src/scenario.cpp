@@ -424,10 +424,14 @@ SuiteSpec load_suite(const std::filesystem::path& path) {
     if (auto d = root.optional_number("duration", Range::positive("s"))) s.duration = *d;
     auto read_list = [&](const std::string& key, auto&& fn) {
       YAML::Node n = root.raw(key);
+      // IsDefined() first: a missing key can give an invalid node, on which IsSequence()
+      // throws yaml-cpp's InvalidNode instead of our message (found by tests/fuzz).
+      if (!n.IsDefined()) {
+        root.error("", "missing required key '" + key + "' (a list)");
+        return;
+      }
       if (!n.IsSequence() || n.size() == 0) {
-        root.error(n.IsDefined() ? key : "", n.IsDefined()
-                                                 ? "expected a non-empty list"
-                                                 : "missing required key '" + key + "' (a list)");
+        root.error(key, "expected a non-empty list");
         return;
       }
       for (size_t i = 0; i < n.size(); ++i) {

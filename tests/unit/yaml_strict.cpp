@@ -80,6 +80,21 @@ TEST(MissionOverlay, WaypointsOverABaseRouteNeedRouteNull) {
   EXPECT_EQ(spec.mission->waypoints[1].x, 50.0);
 }
 
+// Reproducers found by tests/fuzz (also in tests/fuzz/corpus): yaml-cpp's InvalidNode
+// escaped instead of a ConfigError with the file's name.
+TEST(YamlStrict, SuiteWithoutListsIsAConfigError) {
+  for (const char* text : {"", "name: x\ncases:\n  - {name: a, scenario: calm.yaml}\n"}) {
+    const auto f = write("suite_bad.yaml", text);
+    try {
+      (void)usvsim::load_suite(f);
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const usvsim::ConfigError& e) {
+      EXPECT_THAT(e.diagnostics().front().str(), HasSubstr("suite_bad.yaml"));
+      EXPECT_THAT(e.diagnostics().back().str(), HasSubstr("missing required key"));
+    }
+  }
+}
+
 TEST(YamlStrict, ShippedScenariosStillLoad) {
   for (const char* s : {"calm", "current", "waves", "current_waves"}) {
     EXPECT_NO_THROW(

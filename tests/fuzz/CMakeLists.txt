@@ -1,0 +1,22 @@
+# libFuzzer target over the YAML loaders (scenario, suite, harbour map, vessel asset), built
+# on its own with clang (tools/fuzz): the loader sources and hydro/ compiled with
+# -fsanitize=fuzzer,address,undefined. Not part of the main build (GCC, no libFuzzer).
+cmake_minimum_required(VERSION 3.22)
+project(usvsim_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+get_filename_component(_root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+file(GLOB _hydro ${_root}/hydro/src/*.cpp)
+add_executable(fuzz_loaders fuzz_loaders.cpp
+  ${_root}/engine/src/yaml_reader.cpp ${_root}/engine/src/scenario.cpp
+  ${_root}/engine/src/map.cpp ${_root}/engine/src/vessel_asset.cpp ${_root}/engine/src/path.cpp
+  ${_root}/engine/src/dubins.cpp ${_hydro})
+target_include_directories(fuzz_loaders PRIVATE ${_root}/engine/include ${_root}/hydro/include
+  ${_root}/controllers/include)
+target_compile_options(fuzz_loaders PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=undefined)
+target_link_options(fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)
+target_compile_definitions(fuzz_loaders PRIVATE USVSIM_SOURCE_DIR="${_root}")
+target_link_libraries(fuzz_loaders PRIVATE Eigen3::Eigen yaml-cpp)

@@ -1,0 +1,3 @@
+name: x
+cases:
+  - {name: a, scenario: calm.yaml}

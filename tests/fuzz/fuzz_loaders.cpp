@@ -1,0 +1,56 @@
+// libFuzzer harness over the YAML loaders: each input is written to a file inside a copy of
+// the source tree's scenarios/ and assets/ (so the relative base/vessel/map references of a
+// mutated shipped scenario resolve), then loaded as a scenario, a suite, a harbour map and
+// a vessel asset. A ConfigError is the expected outcome for bad input; anything else (a
+// crash, a sanitizer report, another exception type escaping) is a finding.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "usvsim/map.hpp"
+#include "usvsim/scenario.hpp"
+#include "usvsim/vessel_asset.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path g_input;
+
+void setup() {
+  const fs::path root = fs::temp_directory_path() / ("usvsim_fuzz_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path src = USVSIM_SOURCE_DIR;
+  fs::copy(src / "scenarios", root / "scenarios", fs::copy_options::recursive);
+  fs::copy(src / "assets", root / "assets", fs::copy_options::recursive);
+  g_input = root / "scenarios/paper/fuzz_input.yaml";
+}
+
+template <class F>
+void expect_config_error_only(F&& f) {
+  try {
+    f();
+  } catch (const usvsim::ConfigError&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (g_input.empty()) setup();
+  {
+    std::ofstream out(g_input, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  expect_config_error_only([] { (void)usvsim::load_scenario(g_input); });
+  expect_config_error_only([] { (void)usvsim::load_suite(g_input); });
+  expect_config_error_only([] { (void)usvsim::load_map(g_input); });
+  expect_config_error_only([] { (void)usvsim::load_vessel(g_input); });
+  return 0;
+}
