@@ -217,8 +217,11 @@ bool MapReader::has(const std::string& key) const {
 
 YAML::Node MapReader::lookup(const std::string& key) {
   consumed_.insert(key);
-  // operator[] on a const node yields an undefined node for a missing key
-  // (a default-constructed YAML::Node would be a defined null).
+  // A missing key gives a valid node of type Undefined: operator[] on a const node would
+  // give yaml-cpp's invalid "zombie" node, on which IsSequence() and friends throw
+  // InvalidNode instead of our message (found by tests/fuzz); a default-constructed
+  // YAML::Node would be a defined null.
+  if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& const_node = node_;
   return const_node[key];
 }

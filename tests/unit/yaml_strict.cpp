@@ -95,6 +95,14 @@ TEST(YamlStrict, SuiteWithoutListsIsAConfigError) {
   }
 }
 
+TEST(YamlStrict, ThrustCommandWithoutThrustIsAConfigError) {
+  const auto f = write("nothrust.yaml",
+                       "base: " + (kSrc / "scenarios/manoeuvres/zigzag.yaml").string() +
+                           "\nthrust_program:\n  commands:\n    - {t: 0, thruzt: [1, 1, 0]}\n");
+  EXPECT_THAT(first_error(f), HasSubstr("nothrust.yaml:4:"));
+  EXPECT_THAT(first_error(f), HasSubstr("missing required key 'thrust'"));
+}
+
 TEST(YamlStrict, ShippedScenariosStillLoad) {
   for (const char* s : {"calm", "current", "waves", "current_waves"}) {
     EXPECT_NO_THROW(
