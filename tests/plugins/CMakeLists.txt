@@ -33,7 +33,7 @@ foreach(_kind segv abort exit0 hang nan_diag err_overrun err_overrun_big ctor)
   target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Werror)
   # No sanitizer: the faults are the point (ASan would report them itself, in the child).
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi m)
-  foreach(_t integration_faulty_plugins integration_durable_output)
+  foreach(_t integration_faulty_plugins integration_durable_output integration_validate_plugins)
     if(TARGET ${_t})
       add_dependencies(${_t} ${_tgt})
     endif()
