@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -120,8 +121,29 @@ YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
   }
   std::stringstream buf;
   buf << in.rdbuf();
+  const std::string text = buf.str();
+  // YAML is text: a NUL or another control character is refused before parsing (yaml-cpp
+  // 0.7 can spin for minutes on a NUL inside a flow mapping: found by tests/fuzz).
+  int line = 1, col = 1;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "0x%02x", c);
+      diags_.push_back(
+          {path_.string(), line, col,
+           std::string("control character ") + hex + " in the file (a YAML file is text)"});
+      return;
+    }
+    if (c == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
   try {
-    const auto docs = YAML::LoadAll(buf.str());
+    const auto docs = YAML::LoadAll(text);
     if (docs.size() > 1) {
       const YAML::Mark m = docs[1].Mark();
       diags_.push_back(

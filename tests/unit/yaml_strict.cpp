@@ -103,6 +103,12 @@ TEST(YamlStrict, ThrustCommandWithoutThrustIsAConfigError) {
   EXPECT_THAT(first_error(f), HasSubstr("missing required key 'thrust'"));
 }
 
+TEST(YamlStrict, NulAndControlCharactersAreRefusedWithTheirPosition) {
+  const auto f = write("nul.yaml", kBase + "name: a" + std::string(1, '\0') + "b\n");
+  EXPECT_EQ(first_error(f),
+            f.string() + ":2:8: error: control character 0x00 in the file (a YAML file is text)");
+}
+
 TEST(YamlStrict, ShippedScenariosStillLoad) {
   for (const char* s : {"calm", "current", "waves", "current_waves"}) {
     EXPECT_NO_THROW(
