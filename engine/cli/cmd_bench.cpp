@@ -187,7 +187,7 @@ usvsim::cli::CommandRegistrar reg{
           }
           return 1;
         }
-        return figures_ok ? 0 : 2;
+        return figures_ok ? 0 : 1;  // an output (figure, video) could not be made
       };
     }};
 
