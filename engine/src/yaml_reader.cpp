@@ -1,6 +1,7 @@
 #include "usvsim/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -140,6 +141,51 @@ YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
       col = 1;
     } else {
       ++col;
+    }
+  }
+  // yaml-cpp 0.7 never returns from a document whose first token is ',' (found by
+  // tests/fuzz): refuse it here. Document starts: the file's start and after each `---`.
+  {
+    size_t i = 0;
+    int ln = 1, cl = 1;
+    bool at_doc_start = true;
+    auto advance = [&](size_t k) {
+      for (size_t j = 0; j < k && i < text.size(); ++j, ++i) {
+        if (text[i] == '\n') {
+          ++ln;
+          cl = 1;
+        } else {
+          ++cl;
+        }
+      }
+    };
+    while (i < text.size()) {
+      const bool line_start = cl == 1;
+      if (line_start && text.compare(i, 3, "---") == 0 &&
+          (i + 3 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 3])) != 0)) {
+        advance(3);
+        at_doc_start = true;
+        continue;
+      }
+      const char c = text[i];
+      if (at_doc_start) {
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+          advance(1);
+          continue;
+        }
+        if (c == '#' || (line_start && c == '%')) {
+          while (i < text.size() && text[i] != '\n') advance(1);
+          continue;
+        }
+        if (c == ',') {
+          diags_.push_back({path_.string(), ln, cl,
+                            "YAML syntax error: a document cannot start "
+                            "with ','"});
+          return;
+        }
+        at_doc_start = false;
+      }
+      advance(1);
     }
   }
   try {

@@ -109,6 +109,14 @@ TEST(YamlStrict, NulAndControlCharactersAreRefusedWithTheirPosition) {
             f.string() + ":2:8: error: control character 0x00 in the file (a YAML file is text)");
 }
 
+// yaml-cpp 0.7 never returns from these (found by tests/fuzz): refused before parsing.
+TEST(YamlStrict, CommaStartingADocumentIsASyntaxErrorNotAHang) {
+  for (const std::string text : {",\n", "# c\n , a\n", "a: 1\n---\n,\n", "%YAML 1.2\n---\n,\n"}) {
+    const auto f = write("comma.yaml", text);
+    EXPECT_THAT(first_error(f), HasSubstr("a document cannot start with ','")) << text;
+  }
+}
+
 TEST(YamlStrict, ShippedScenariosStillLoad) {
   for (const char* s : {"calm", "current", "waves", "current_waves"}) {
     EXPECT_NO_THROW(
