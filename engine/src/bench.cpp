@@ -1,17 +1,18 @@
 #include "usvsim/bench.hpp"
 
+#include "usvsim/isolation.hpp"
+#include "usvsim/telemetry.hpp"
+
 #include <fnmatch.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -23,6 +24,17 @@ std::string fmt(double v, int precision = 6) {
   std::ostringstream os;
   os << std::setprecision(precision) << v;
   return os.str();
+}
+
+// A text field of a CSV row: quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (const char c : v) {
+    q += c;
+    if (c == '"') q += '"';
+  }
+  return q + '"';
 }
 
 struct Stat {
@@ -99,8 +111,48 @@ std::string change_pct(const Stat& value, const Stat& baseline) {
 
 }  // namespace
 
+std::string safe_file_component(const std::string& name) {
+  std::string s;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    s += ok ? c : '_';
+    if (s.size() == 100) break;
+  }
+  if (s.empty()) s = "_";
+  if (s.front() == '.') s.front() = '_';
+  return s;
+}
+
+namespace {
+
+// Folder names for a list of names: sanitised, and made unique ("_2", "_3", ...) when two
+// different names sanitise to the same folder.
+std::map<std::string, std::string> folder_names(const std::vector<std::string>& names) {
+  std::map<std::string, std::string> out;
+  std::vector<std::string> used;
+  for (const auto& n : names) {
+    if (out.count(n) != 0) continue;
+    std::string f = safe_file_component(n);
+    const std::string stem = f;
+    for (int k = 2; std::find(used.begin(), used.end(), f) != used.end(); ++k) {
+      f = stem + "_" + std::to_string(k);
+    }
+    used.push_back(f);
+    out[n] = f;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& options) {
   std::vector<BenchRun> runs;
+  std::vector<std::string> case_names, ctrl_names;
+  for (const auto& c : suite.cases) case_names.push_back(c.name);
+  for (const auto& c : suite.controllers) ctrl_names.push_back(c.name);
+  const auto case_dirs = folder_names(case_names);
+  const auto ctrl_dirs = folder_names(ctrl_names);
   const int reps = options.repeats.value_or(suite.repetitions);
   for (const auto& c : suite.cases) {
     for (const auto& ctrl : suite.controllers) {
@@ -114,7 +166,8 @@ std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& opt
         r.seed = suite.seed + static_cast<uint64_t>(i);
         r.scenario = c.scenario;
         r.controller_file = ctrl.file;
-        r.run_dir = options.out_dir / "runs" / c.name / ctrl.name / ("rep" + std::to_string(i));
+        r.run_dir = options.out_dir / "runs" / case_dirs.at(c.name) / ctrl_dirs.at(ctrl.name) /
+                    ("rep" + std::to_string(i));
         runs.push_back(std::move(r));
       }
     }
@@ -131,15 +184,21 @@ BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
   jobs = std::max(1u, std::min(jobs, static_cast<unsigned>(std::max<size_t>(n, 1))));
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<size_t> next{0};
-  std::atomic<size_t> done{0};
-  std::mutex io;
+  size_t done = 0;
 
-  auto worker = [&]() {
-    for (;;) {
-      const size_t i = next.fetch_add(1);
-      if (i >= n) return;
-      BenchRun& run = report.runs[i];
+  // Each run in its own child process (usvsim/isolation.hpp): a plugin that crashes, exits
+  // or hangs fails only its own run. The child loads and compiles the scenario itself, so
+  // the work is the same as in-process and the results are bitwise the same.
+  std::vector<IsolatedRun> jobs_list(n);
+  for (size_t i = 0; i < n; ++i) {
+    const BenchRun& run = report.runs[i];
+    IsolatedRun& job = jobs_list[i];
+    job.out_dir = run.run_dir;
+    job.telemetry = options.keep_telemetry;
+    job.scenario = run.case_name;
+    job.controller = run.controller_name;
+    job.body = [&suite, &options, &run](volatile double* sim_time) -> RunResult {
+      RunResult result;
       try {
         ScenarioSpec spec = load_scenario(run.scenario, {run.controller_file});
         spec.seed = run.seed;
@@ -152,37 +211,48 @@ BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
         RunOptions ro;
         ro.out_dir = run.run_dir;
         ro.write_telemetry = options.keep_telemetry;
-        run.result = usvsim::run(compile(spec), ro);
-      } catch (const ConfigError& e) {
-        run.result.failed = true;
-        run.result.failure_reason = e.what();
+        result = run_probed(compile(spec), ro, sim_time);
       } catch (const std::exception& e) {
-        run.result.failed = true;
-        run.result.failure_reason = e.what();
+        result.failed = true;
+        result.failure_reason = e.what();
       }
-      run.result.seed = run.seed;
-      const size_t k = done.fetch_add(1) + 1;
-      if (options.progress) {
-        const double el =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double eta = el / static_cast<double>(k) * static_cast<double>(n - k);
-        std::lock_guard<std::mutex> lock(io);
-        if (tty) {
-          std::fprintf(stderr, "\r[%zu/%zu] elapsed %.1f s, about %.1f s left   ", k, n, el, eta);
-          if (k == n) std::fputc('\n', stderr);
-        } else {
-          std::fprintf(stderr, "bench: [%zu/%zu] %s/%s rep%d %s (%.1f s)\n", k, n,
-                       run.case_name.c_str(), run.controller_name.c_str(), run.repetition,
-                       run.result.failed ? ("FAILED: " + run.result.failure_reason).c_str() : "ok",
-                       el);
-        }
-        std::fflush(stderr);
-      }
+      return result;
+    };
+  }
+  IsolationOptions iso;
+  iso.jobs = jobs;
+  iso.timeout_s = options.timeout_s;
+  iso.on_done = [&](size_t i, const RunResult& result) {
+    BenchRun& run = report.runs[i];
+    const size_t k = ++done;
+    if (!options.progress) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = el / static_cast<double>(k) * static_cast<double>(n - k);
+    if (tty) {
+      std::fprintf(stderr, "\r[%zu/%zu] elapsed %.1f s, about %.1f s left   ", k, n, el, eta);
+      if (k == n) std::fputc('\n', stderr);
+    } else {
+      std::fprintf(stderr, "bench: [%zu/%zu] %s/%s rep%d %s (%.1f s)\n", k, n,
+                   run.case_name.c_str(), run.controller_name.c_str(), run.repetition,
+                   result.failed ? ("FAILED: " + result.failure_reason).c_str() : "ok", el);
     }
+    std::fflush(stderr);
   };
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  auto results = run_isolated(jobs_list, iso);
+  for (size_t i = 0; i < n; ++i) {
+    report.runs[i].result = std::move(results[i].result);
+    report.runs[i].result.seed = report.runs[i].seed;
+    report.runs[i].interrupted = results[i].interrupted;
+  }
+  report.interrupted = isolation_interrupted();
+  if (report.interrupted) {
+    if (options.progress && tty) std::fputc('\n', stderr);
+    // Only the runs that finished are reported.
+    std::erase_if(report.runs, [](const BenchRun& r) { return r.interrupted; });
+    report.planned = n;
+  } else {
+    report.planned = n;
+  }
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& r : report.runs) report.failed += r.result.failed ? 1 : 0;
   return report;
@@ -224,7 +294,8 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
   for (const auto& r : report.runs)
     n_thr = std::max(n_thr, r.result.metrics.saturation_fraction.size());
   {
-    std::ofstream f(options.out_dir / "results.csv");
+    const auto file = options.out_dir / "results.csv";
+    std::ostringstream f;
     f << "case,controller,repetition,seed,rms_xte_m,max_xte_m,battery_Ah,energy_Wh,completion_time_"
          "s,"
          "control_effort_Ns";
@@ -232,10 +303,10 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     f << ",collisions,completed,failed,reason,run_dir\n";
     for (const auto& r : report.runs) {
       const auto& m = r.result.metrics;
-      f << r.case_name << ',' << r.controller_name << ',' << r.repetition << ',' << r.seed << ','
-        << fmt(m.rms_xte_m, 9) << ',' << fmt(m.max_xte_m, 9) << ',' << fmt(m.battery_Ah, 9) << ','
-        << fmt(m.energy_Wh, 9) << ',' << fmt(m.completion_time_s, 9) << ','
-        << fmt(m.control_effort_Ns, 9);
+      f << csv_field(r.case_name) << ',' << csv_field(r.controller_name) << ',' << r.repetition
+        << ',' << r.seed << ',' << fmt(m.rms_xte_m, 9) << ',' << fmt(m.max_xte_m, 9) << ','
+        << fmt(m.battery_Ah, 9) << ',' << fmt(m.energy_Wh, 9) << ',' << fmt(m.completion_time_s, 9)
+        << ',' << fmt(m.control_effort_Ns, 9);
       for (size_t i = 0; i < n_thr; ++i) {
         f << ',' << (i < m.saturation_fraction.size() ? fmt(m.saturation_fraction[i], 9) : "");
       }
@@ -243,13 +314,15 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
       std::replace(reason.begin(), reason.end(), ',', ';');
       std::replace(reason.begin(), reason.end(), '\n', ' ');
       f << ',' << m.collisions << ',' << (r.result.completed ? 1 : 0) << ','
-        << (r.result.failed ? 1 : 0) << ',' << reason << ','
-        << std::filesystem::relative(r.run_dir, options.out_dir).string() << '\n';
+        << (r.result.failed ? 1 : 0) << ',' << csv_field(reason) << ','
+        << csv_field(std::filesystem::relative(r.run_dir, options.out_dir).string()) << '\n';
     }
+    write_file_checked(file, f.str());
   }
   const auto groups = group_runs(report);
   {
-    std::ofstream f(options.out_dir / "summary.csv");
+    const auto file = options.out_dir / "summary.csv";
+    std::ostringstream f;
     f << "case,controller,runs,failed";
     for (const auto& md : kMetrics) {
       f << ',' << md.name << "_mean," << md.name << "_min," << md.name << "_max," << md.name
@@ -259,7 +332,8 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     for (const auto& g : groups) {
       int failed = 0;
       for (const auto* r : g.runs) failed += r->result.failed ? 1 : 0;
-      f << g.case_name << ',' << g.controller << ',' << g.runs.size() << ',' << failed;
+      f << csv_field(g.case_name) << ',' << csv_field(g.controller) << ',' << g.runs.size() << ','
+        << failed;
       const Group* b = baseline_of(groups, g);
       for (const auto& md : kMetrics) {
         const Stat s = group_stat(g, md.fn);
@@ -268,10 +342,17 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
       }
       f << '\n';
     }
+    write_file_checked(file, f.str());
   }
   {
-    std::ofstream f(options.out_dir / "report.md");
-    f << "# usvsim benchmark: " << suite.name << "\n\n";
+    const auto file = options.out_dir / "report.md";
+    std::ostringstream f;
+    f << "# usvsim benchmark: " << suite.name << (report.interrupted ? " (interrupted)" : "")
+      << "\n\n";
+    if (report.interrupted) {
+      f << "**Interrupted** (SIGINT/SIGTERM): " << report.runs.size() << " of " << report.planned
+        << " runs finished; only those are reported.\n\n";
+    }
     f << "usvsim " << USVSIM_VERSION << ", suite `" << suite.file.string() << "`, "
       << report.runs.size() << " runs in " << fmt(report.wall_time_s, 4) << " s wall time, "
       << report.failed << " failed.\n\n";
@@ -334,6 +415,7 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
         }
       }
     }
+    write_file_checked(file, f.str());
   }
 }
 

@@ -1,10 +1,15 @@
 #include "usvsim/yaml_reader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace usvsim {
 
@@ -56,7 +61,60 @@ ConfigError::ConfigError(std::vector<Diagnostic> diags)
     : std::runtime_error(diags.empty() ? std::string("configuration error") : diags.front().str()),
       diags_(std::move(diags)) {}
 
+namespace {
+
+// Scenario, suite, vessel and map files are small (the largest shipped one is a few KiB); a
+// limit keeps a mistaken argument (a log, an image) from taking minutes and gigabytes.
+constexpr std::uintmax_t kMaxYamlBytes = 4u << 20;
+
+std::string key_text(const YAML::Node& k) {
+  return k.IsScalar() ? k.Scalar() : std::string("(non-scalar key)");
+}
+
+// yaml-cpp keeps every pair of a mapping, duplicates included, and a lookup finds the first:
+// a repeated key would be silently ignored. Records each repeat with both lines.
+void find_duplicate_keys(const YAML::Node& n, YamlFile& file, int depth = 0) {
+  if (depth > 64) return;
+  if (n.IsMap()) {
+    std::vector<std::pair<std::string, YAML::Mark>> seen;
+    for (const auto& kv : n) {
+      if (kv.first.IsScalar()) {
+        const std::string k = kv.first.Scalar();
+        const auto it =
+            std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == k; });
+        if (it != seen.end()) {
+          file.error(kv.first.Mark(), "duplicate key '" + key_text(kv.first) +
+                                          "' (first given at line " +
+                                          std::to_string(it->second.line + 1) + ")");
+        } else {
+          seen.emplace_back(k, kv.first.Mark());
+        }
+      }
+      find_duplicate_keys(kv.second, file, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) find_duplicate_keys(e, file, depth + 1);
+  }
+}
+
+}  // namespace
+
 YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path_, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    diags_.push_back({path_.string(), 0, 0, "not a regular file"});
+    return;
+  }
+  if (!ec && std::filesystem::exists(st)) {
+    const auto size = std::filesystem::file_size(path_, ec);
+    if (!ec && size > kMaxYamlBytes) {
+      diags_.push_back({path_.string(), 0, 0,
+                        "file too large (" + std::to_string(size) + " bytes; at most " +
+                            std::to_string(kMaxYamlBytes) + ")"});
+      return;
+    }
+  }
   std::ifstream in(path_);
   if (!in) {
     diags_.push_back({path_.string(), 0, 0, "cannot open file"});
@@ -64,8 +122,86 @@ YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
   }
   std::stringstream buf;
   buf << in.rdbuf();
+  const std::string text = buf.str();
+  // YAML is text: a NUL or another control character is refused before parsing (yaml-cpp
+  // 0.7 can spin for minutes on a NUL inside a flow mapping: found by tests/fuzz).
+  int line = 1, col = 1;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "0x%02x", c);
+      diags_.push_back(
+          {path_.string(), line, col,
+           std::string("control character ") + hex + " in the file (a YAML file is text)"});
+      return;
+    }
+    if (c == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  // yaml-cpp 0.7 never returns from a document whose first token is ',' (found by
+  // tests/fuzz): refuse it here. Document starts: the file's start and after each `---`.
+  {
+    size_t i = 0;
+    int ln = 1, cl = 1;
+    bool at_doc_start = true;
+    auto advance = [&](size_t k) {
+      for (size_t j = 0; j < k && i < text.size(); ++j, ++i) {
+        if (text[i] == '\n') {
+          ++ln;
+          cl = 1;
+        } else {
+          ++cl;
+        }
+      }
+    };
+    while (i < text.size()) {
+      const bool line_start = cl == 1;
+      if (line_start && text.compare(i, 3, "---") == 0 &&
+          (i + 3 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 3])) != 0)) {
+        advance(3);
+        at_doc_start = true;
+        continue;
+      }
+      const char c = text[i];
+      if (at_doc_start) {
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+          advance(1);
+          continue;
+        }
+        if (c == '#' || (line_start && c == '%')) {
+          while (i < text.size() && text[i] != '\n') advance(1);
+          continue;
+        }
+        if (c == ',') {
+          diags_.push_back({path_.string(), ln, cl,
+                            "YAML syntax error: a document cannot start "
+                            "with ','"});
+          return;
+        }
+        at_doc_start = false;
+      }
+      advance(1);
+    }
+  }
   try {
-    root_ = YAML::Load(buf.str());
+    const auto docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      const YAML::Mark m = docs[1].Mark();
+      diags_.push_back(
+          {path_.string(), m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1,
+           "a second YAML document (a file holds one document; the first starts at "
+           "line " +
+               std::to_string(docs[0].Mark().is_null() ? 1 : docs[0].Mark().line + 1) + ")"});
+      return;
+    }
+    root_ = docs.empty() ? YAML::Node() : docs[0];
+    find_duplicate_keys(root_, *this);
+    if (!diags_.empty()) return;
     parsed_ = true;
   } catch (const YAML::Exception& e) {
     diags_.push_back(
@@ -149,8 +285,11 @@ bool MapReader::has(const std::string& key) const {
 
 YAML::Node MapReader::lookup(const std::string& key) {
   consumed_.insert(key);
-  // operator[] on a const node yields an undefined node for a missing key
-  // (a default-constructed YAML::Node would be a defined null).
+  // A missing key gives a valid node of type Undefined: operator[] on a const node would
+  // give yaml-cpp's invalid "zombie" node, on which IsSequence() and friends throw
+  // InvalidNode instead of our message (found by tests/fuzz); a default-constructed
+  // YAML::Node would be a defined null.
+  if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& const_node = node_;
   return const_node[key];
 }

@@ -1,0 +1,129 @@
+// Strict YAML reading: duplicate keys and extra documents are errors with both lines;
+// non-regular files (FIFO, /dev/zero) and oversized files are refused without hanging.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "usvsim/scenario.hpp"
+#include "usvsim/yaml_reader.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+const fs::path kSrc = USVSIM_SOURCE_DIR;
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path d = fs::path(USVSIM_TEST_TMP);
+  fs::create_directories(d);
+  std::ofstream(d / name) << text;
+  return d / name;
+}
+
+std::string first_error(const fs::path& f) {
+  try {
+    (void)usvsim::load_scenario(f);
+  } catch (const usvsim::ConfigError& e) {
+    return e.diagnostics().front().str();
+  }
+  return "";
+}
+
+const std::string kBase = "base: " + (kSrc / "scenarios/paper/calm.yaml").string() + "\n";
+
+TEST(YamlStrict, DuplicateTopLevelKeyNamesBothLines) {
+  const auto f = write("dup.yaml", kBase + "name: a\nseed: 3\nname: b\n");
+  EXPECT_EQ(first_error(f),
+            f.string() + ":4:1: error: duplicate key 'name' (first given at line 2)");
+}
+
+TEST(YamlStrict, DuplicateNestedKeyInFlowMap) {
+  const auto f = write("dup2.yaml", kBase + "environment:\n  current: {speed: 0.1, speed: 0.2}\n");
+  EXPECT_THAT(first_error(f), HasSubstr("dup2.yaml:3:25: error: duplicate key 'speed' (first given "
+                                        "at line 3)"));
+}
+
+TEST(YamlStrict, SecondDocumentIsAnError) {
+  const auto f = write("two.yaml", kBase + "name: a\n---\nname: b\n");
+  EXPECT_THAT(first_error(f), HasSubstr("two.yaml:4:1: error: a second YAML document"));
+  EXPECT_THAT(first_error(f), HasSubstr("the first starts at line 1"));
+}
+
+TEST(YamlStrict, NonRegularFilesAreRefused) {
+  EXPECT_THAT(first_error("/dev/zero"), HasSubstr("/dev/zero: error: not a regular file"));
+  const fs::path fifo = fs::path(USVSIM_TEST_TMP) / "fifo.yaml";
+  fs::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT(first_error(fifo), HasSubstr("not a regular file"));  // returns: no hang
+}
+
+TEST(YamlStrict, OversizedFileIsRefused) {
+  const auto f = write("big.yaml", kBase + "# " + std::string(5u << 20, 'x') + "\n");
+  EXPECT_THAT(first_error(f), HasSubstr("file too large"));
+}
+
+TEST(MissionOverlay, WaypointsOverABaseRouteNeedRouteNull) {
+  const auto bad = write("wp_bad.yaml", kBase + "mission: {waypoints: [[0, 0], [50, 0]]}\n");
+  EXPECT_THAT(first_error(bad),
+              HasSubstr("the base scenario sets route 'paper'; write `route: ~`"));
+  const auto good =
+      write("wp_good.yaml", kBase + "mission: {route: ~, waypoints: [[0, 0], [50, 0]]}\n");
+  const auto spec = usvsim::load_scenario(good);
+  ASSERT_TRUE(spec.mission.has_value());
+  EXPECT_TRUE(spec.mission->route.empty());
+  ASSERT_EQ(spec.mission->waypoints.size(), 2u);
+  EXPECT_EQ(spec.mission->waypoints[1].x, 50.0);
+}
+
+// Reproducers found by tests/fuzz (also in tests/fuzz/corpus): yaml-cpp's InvalidNode
+// escaped instead of a ConfigError with the file's name.
+TEST(YamlStrict, SuiteWithoutListsIsAConfigError) {
+  for (const char* text : {"", "name: x\ncases:\n  - {name: a, scenario: calm.yaml}\n"}) {
+    const auto f = write("suite_bad.yaml", text);
+    try {
+      (void)usvsim::load_suite(f);
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const usvsim::ConfigError& e) {
+      EXPECT_THAT(e.diagnostics().front().str(), HasSubstr("suite_bad.yaml"));
+      EXPECT_THAT(e.diagnostics().back().str(), HasSubstr("missing required key"));
+    }
+  }
+}
+
+TEST(YamlStrict, ThrustCommandWithoutThrustIsAConfigError) {
+  const auto f = write("nothrust.yaml",
+                       "base: " + (kSrc / "scenarios/manoeuvres/zigzag.yaml").string() +
+                           "\nthrust_program:\n  commands:\n    - {t: 0, thruzt: [1, 1, 0]}\n");
+  EXPECT_THAT(first_error(f), HasSubstr("nothrust.yaml:4:"));
+  EXPECT_THAT(first_error(f), HasSubstr("missing required key 'thrust'"));
+}
+
+TEST(YamlStrict, NulAndControlCharactersAreRefusedWithTheirPosition) {
+  const auto f = write("nul.yaml", kBase + "name: a" + std::string(1, '\0') + "b\n");
+  EXPECT_EQ(first_error(f),
+            f.string() + ":2:8: error: control character 0x00 in the file (a YAML file is text)");
+}
+
+// yaml-cpp 0.7 never returns from these (found by tests/fuzz): refused before parsing.
+TEST(YamlStrict, CommaStartingADocumentIsASyntaxErrorNotAHang) {
+  for (const std::string text : {",\n", "# c\n , a\n", "a: 1\n---\n,\n", "%YAML 1.2\n---\n,\n"}) {
+    const auto f = write("comma.yaml", text);
+    EXPECT_THAT(first_error(f), HasSubstr("a document cannot start with ','")) << text;
+  }
+}
+
+TEST(YamlStrict, ShippedScenariosStillLoad) {
+  for (const char* s : {"calm", "current", "waves", "current_waves"}) {
+    EXPECT_NO_THROW(
+        (void)usvsim::load_scenario(kSrc / "scenarios/paper" / (std::string(s) + ".yaml"),
+                                    {kSrc / "scenarios/paper/controllers/adrc.yaml"}))
+        << s;
+  }
+}
+
+}  // namespace
