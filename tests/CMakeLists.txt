@@ -51,7 +51,7 @@ endif()
 # The tuning procedure (tools/tune.py) end to end on a tiny budget: it must run the CLI, search,
 # and write a controller file that names its plugin.
 add_test(NAME tools.tune_smoke
-  COMMAND sh -c "rm -rf \"$1\" && /usr/bin/python3 tools/tune.py pid --evals 3 --duration 20 --seeds 1 --cases scenarios/paper/calm.yaml --jobs 1 --out \"$1\" --usvsim \"$2\" && grep -q 'plugin: pid' \"$1\"/pid_l0.01/best.yaml" _
+  COMMAND sh -c "rm -rf \"$1\" && /usr/bin/python3 tools/tune.py pid --evals 3 --duration 20 --max-speed-shortfall 1 --seeds 1 --cases scenarios/paper/calm.yaml --jobs 1 --out \"$1\" --usvsim \"$2\" && grep -q 'plugin: pid' \"$1\"/pid_l0.01/best.yaml" _
     ${CMAKE_CURRENT_BINARY_DIR}/tmp/tune_smoke $<TARGET_FILE:usvsim>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.tune_smoke PROPERTIES LABELS integration)

@@ -9,7 +9,10 @@ usage: tools/tune.py CONTROLLER [--evals N] [--lambda-ah L] [--seeds 1,2,3]
 The procedure (docs/TUNING.md states it in full; every controller gets exactly this):
   1. Start point: the plugin's documented defaults (the comment block at the top of
      controllers/CONTROLLER/CONTROLLER.cpp; START below repeats them so that the search has
-     a value to multiply). Nothing hand-tuned goes in.
+     a value to multiply), or with --start FILE the config of an earlier stage's best.yaml.
+     Nothing hand-tuned goes in. The project's gains come from two stages with the same
+     budget each: stage 1 with lambda = 0 from the defaults (track first), stage 2 with
+     lambda = 0.01 from stage 1's best (then trade energy against tracking).
   2. Searched: every gain the plugin exposes that has a non-zero default, filter and
      anti-windup constants included (PID: kp, ki, kd, tf, tt per channel; ADRC: TD r0,
      ESO bandwidth wo, fal delta, b0 scale, NLSEF c, r1, h1 per channel, surge kp).
@@ -20,6 +23,11 @@ The procedure (docs/TUNING.md states it in full; every controller gets exactly t
                                                            colliding run)
      lambda defaults to 0.01 m/Ah: one ampere-hour over the 800 m route weighs as much as
      one centimetre of RMS cross-track error. lambda = 0 gives the XTE-only tuning.
+     A run also counts as failed when its mean surge-speed shortfall, mean(u_ref - u) over
+     the telemetry, exceeds --max-speed-shortfall (default 0.03 m/s, 2 % of the 1.4 m/s
+     mission speed): the task is to follow the path at the mission speed, and without this
+     constraint a search with energy in J learns to sail slowly (a first PID tuning ran the
+     route 0.22 m/s below its setpoint, taking 700 s instead of 590 s).
   4. Coordinate search in the fixed order of START: for each gain try x*f and x/f
      (f = 2 on the first sweep; f -> sqrt(f) after a sweep without improvement), keep the
      first improvement, until the budget of --evals evaluations (default 80, the same for
@@ -35,6 +43,7 @@ import datetime
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -61,6 +70,26 @@ START = {
 PENALTY = 100.0
 
 
+def from_yaml_map_file(path, ctrl):
+    """The `config: {ch: {k: v, ...}, ...}` line of a best.yaml (the form to_yaml_map writes)."""
+    text = open(path).read()
+    m = re.search(r"^\s*plugin:\s*(\S+)\s*$", text, re.M)
+    if not m or m.group(1) != ctrl:
+        raise SystemExit(f"tune: {path}: not a {ctrl} controller file")
+    m = re.search(r"^\s*config:\s*(\{.*\})\s*$", text, re.M)
+    if not m:
+        raise SystemExit(f"tune: {path}: no one-line config map")
+    cfg = {}
+    for ch, inner in re.findall(r"(\w+): \{([^{}]*)\}", m.group(1)):
+        for kv in inner.split(","):
+            k, v = kv.split(":")
+            cfg[f"{ch}.{k.strip()}"] = float(v)
+    unknown = sorted(set(cfg) - set(START[ctrl]))
+    if unknown:
+        raise SystemExit(f"tune: {path}: keys not searched by this procedure: {unknown}")
+    return cfg
+
+
 def to_yaml_map(cfg):
     chans = {}
     for k, v in cfg.items():
@@ -71,6 +100,23 @@ def to_yaml_map(cfg):
         inner = ", ".join(f"{k}: {chans[ch][k]:.6g}" for k in sorted(chans[ch]))
         parts.append(f"{ch}: {{{inner}}}")
     return "{" + ", ".join(parts) + "}"
+
+
+def speed_shortfall(telemetry):
+    """Mean of u_ref - u [m/s] over the telemetry rows that have a speed setpoint."""
+    with open(telemetry, newline="") as f:
+        rows = csv.reader(f)
+        head = next(rows)
+        iu, ir = head.index("u[m/s]"), head.index("u_ref[m/s]")
+        total, n = 0.0, 0
+        for r in rows:
+            try:
+                d = float(r[ir]) - float(r[iu])
+            except (ValueError, IndexError):
+                continue
+            if math.isfinite(d):
+                total, n = total + d, n + 1
+    return total / n if n else float("inf")
 
 
 def one_run(args, ctrl, cfg, folder, case, seed):
@@ -94,6 +140,8 @@ def one_run(args, ctrl, cfg, folder, case, seed):
     if args.duration:  # a shortened smoke run cannot complete the route
         ok = not s.get("failed") and s.get("collisions", 0) == 0
     ah = s.get("motor_Ah", s.get("battery_Ah", float("nan")))
+    if ok and speed_shortfall(os.path.join(folder, "telemetry.csv")) > args.max_speed_shortfall:
+        ok = False
     return (s["rms_xte_m"], ah, ok), ""
 
 
@@ -124,6 +172,8 @@ def main():
     ap.add_argument("controller", choices=sorted(START))
     ap.add_argument("--evals", type=int, default=80)
     ap.add_argument("--lambda-ah", type=float, default=0.01, help="m of RMS XTE per motor Ah")
+    ap.add_argument("--max-speed-shortfall", type=float, default=0.03, help="m/s")
+    ap.add_argument("--start", default="", help="best.yaml of an earlier stage to start from")
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--cases", default="scenarios/paper/calm.yaml,scenarios/paper/current.yaml")
     ap.add_argument("--no-delay-comp", action="store_true")
@@ -137,11 +187,14 @@ def main():
         ap.error("--evals and --jobs must be >= 1 and --lambda-ah >= 0")
     args.seeds = [int(s) for s in args.seeds.split(",") if s]
     args.cases = [c for c in args.cases.split(",") if c]
-    tag = f"{args.controller}_l{args.lambda_ah:g}" + ("_nodc" if args.no_delay_comp else "")
+    tag = (f"{args.controller}_l{args.lambda_ah:g}" + ("_nodc" if args.no_delay_comp else "")
+           + ("_from_start" if args.start else ""))
     args.out = os.path.join(args.out, tag)
     os.makedirs(args.out, exist_ok=True)
     keys = list(START[args.controller])
     cfg = dict(START[args.controller])
+    if args.start:
+        cfg.update(from_yaml_map_file(args.start, args.controller))
     history = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         n = 0

@@ -403,6 +403,11 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     }
     for (const auto& c : suite.controllers) {
       f << "- controller `" << c.name << "`: `" << c.file.string() << "`\n";
+      // The file's leading comment says which tuning it holds (tools/tune.py writes it).
+      std::ifstream in(c.file);
+      for (std::string line; std::getline(in, line) && line.rfind('#', 0) == 0;) {
+        f << "  > " << line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1) << "\n";
+      }
     }
     f << "- repetitions: " << options.repeats.value_or(suite.repetitions) << ", seeds "
       << suite.seed << "…\n";

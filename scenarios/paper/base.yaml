@@ -29,13 +29,14 @@ guidance:
   l1_period: 20             # s, PX4 default; L1 = damping * period * V / pi = 6.7 m at 1.4 m/s
   l1_damping: 0.75
   crab: true                # heading = course setpoint - drift angle: crabs in the current
-# Allocation: the paper's small-angle mixer (mixer: exact allocates on the real thruster
-# geometry, allocation.hpp) and its delay compensator with the paper's tau_d, as a filtered
+# Allocation: exact constrained allocation on the real thruster geometry (allocation.hpp;
+# mixer: paper is the paper's small-angle mixer as printed, kept for comparison:
+# scenarios/studies/toe_in/) and the paper's delay compensator with its tau_d, as a filtered
 # lead of noise gain lead_ratio. delay_compensation is left to the controller fragments
 # (controllers/*.yaml may set allocation.delay_compensation; default true), so that it is
 # per controller in a suite.
 allocation:
-  mixer: paper
+  mixer: exact
   tau_d: [0.5, 0.5, 0.25]   # s, paper
   lead_ratio: 1.5
 output:

@@ -97,10 +97,12 @@ TEST(Golden, PaperCases120s) {
 namespace {
 
 // Paper-level sanity on the full route (not tuned to pass): in the 0.5 m/s current from the
-// north both controllers complete the route, and the bow thruster, which cannot hold the
-// vessel against a beam current (25 N against the current's cross-flow drag), saturates for
-// a measurable share of the time (the paper's explanation of the steady lateral offset).
-TEST(PaperSanity, CurrentCaseCompletesWithBowSaturation) {
+// north both controllers complete the route without touching a quay. Under L1 guidance with crab
+// compensation and exact allocation the vessel crabs on the cross-current legs instead of
+// holding its bow on the path with the bow thruster (25 N against the ~39 N of cross-flow drag
+// of a beam-on 0.5 m/s current), so the bow thruster is at its limit for at most a quarter of the
+// route (issue 11's criterion; under the paper's pursuit law it was 85-100 % of the cross legs).
+TEST(PaperSanity, CurrentCaseCompletesAndCrabsWithoutBowSaturation) {
   const std::string plugins = std::string(USVSIM_BINARY_DIR) + "/lib";
   setenv("USVSIM_PLUGIN_PATH", plugins.c_str(), 1);
   for (const char* k : {"adrc", "pid"}) {
@@ -111,7 +113,7 @@ TEST(PaperSanity, CurrentCaseCompletesWithBowSaturation) {
     ASSERT_FALSE(r.failed) << k << ": " << r.failure_reason;
     EXPECT_TRUE(r.completed) << k;
     ASSERT_EQ(r.metrics.saturation_fraction.size(), 3u);
-    EXPECT_GT(r.metrics.saturation_fraction[2], 0.05) << k << ": bow thruster saturation fraction";
+    EXPECT_LT(r.metrics.saturation_fraction[2], 0.25) << k << ": bow thruster saturation fraction";
     EXPECT_EQ(r.metrics.collisions, 0) << k;
   }
 }
