@@ -1,12 +1,7 @@
-# ADRC gains (controllers/adrc/adrc.cpp documents every key, unit and default).
-# Tuned on the calm case by tools/tune.py, the same procedure and budget as the PID:
-#   /usr/bin/python3 tools/tune.py adrc --evals 40
-# objective: RMS XTE of the calm case on the whole route (battery not in the objective),
-# coordinate search from the plugin defaults; 40 runs, J 0.076 m -> 0.027 m (2026-12-13).
-# Gains not listed keep the plugin's defaults.
+# adrc gains from the project's tuning procedure (docs/TUNING.md):
+#   /usr/bin/python3 tools/tune.py adrc --jobs 2 --lambda-ah 0.01 --start tune-out/adrc_l0/best.yaml --out tune-out
+# cases scenarios/paper/calm.yaml, scenarios/paper/current.yaml; seeds [1, 2, 3]; lambda = 0.01 m/Ah; delay compensation on; 80 evaluations.
+# start J = 0.0507 (xte 0.0284 m, 2.225 motor Ah) -> best J = 0.0461 (xte 0.0254 m, 2.073 motor Ah), 2026-12-16.
 controller:
   plugin: adrc
-  config:
-    heading: {c: 1.68179, h1: 0.630672, r1: 0.424264, wo: 3.56762}
-    lateral: {c: 1, h1: 0.883883, r1: 0.1, wo: 2}
-    surge: {kp: 0.707107}
+  config: {heading: {b0_scale: 4, c: 4, delta: 0.1, h1: 3, r0: 0.2, r1: 0.6, wo: 12}, lateral: {b0_scale: 1, c: 0.5, delta: 0.05, h1: 1.25, r0: 0.4, r1: 0.1, wo: 2}, surge: {b0_scale: 0.25, delta: 0.05, kp: 1, r0: 0.3, wo: 16}}

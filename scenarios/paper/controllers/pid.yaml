@@ -1,12 +1,7 @@
-# PID baseline gains (controllers/pid/pid.cpp documents every key, unit and default).
-# Tuned on the calm case by tools/tune.py, the same procedure and budget as ADRC:
-#   /usr/bin/python3 tools/tune.py pid --evals 40
-# objective: RMS XTE of the calm case on the whole route (battery not in the objective),
-# coordinate search from the plugin defaults; 40 runs, J 0.360 m -> 0.041 m (2026-12-13).
-# Gains not listed keep the plugin's defaults.
+# pid gains from the project's tuning procedure (docs/TUNING.md):
+#   /usr/bin/python3 tools/tune.py pid --jobs 2 --lambda-ah 0.01 --start tune-out/pid_l0/best.yaml --out tune-out
+# cases scenarios/paper/calm.yaml, scenarios/paper/current.yaml; seeds [1, 2, 3]; lambda = 0.01 m/Ah; delay compensation on; 80 evaluations.
+# start J = 0.0794 (xte 0.0556 m, 2.373 motor Ah) -> best J = 0.0781 (xte 0.0550 m, 2.316 motor Ah), 2026-12-16.
 controller:
   plugin: pid
-  config:
-    heading: {kd: 53.5143, ki: 2.37841, kp: 140}
-    lateral: {kd: 141.421, ki: 5.65685, kp: 71.3524}
-    surge: {ki: 50, kp: 565.685}
+  config: {heading: {kd: 180, ki: 0.0625, kp: 140, tf: 0.8, tt: 3}, lateral: {kd: 50, ki: 8, kp: 120, tf: 0.3, tt: 10}, surge: {ki: 25, kp: 800, tf: 0.2, tt: 2}}
