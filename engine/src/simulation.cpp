@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "usvsim/guidance.hpp"
 #include "usvsim/hydro/rng.hpp"
@@ -36,7 +37,7 @@ BodyTelemetry body_of(const PhysicsWorld& world) {
 
 void write_path_files(const Model& m, const std::filesystem::path& dir) {
   if (m.route) {
-    std::ofstream f(dir / "path.csv");
+    std::ostringstream f;
     f << "s[m],x[m],y[m],psi[rad]\n";
     const double L = m.route->path.length();
     const int n = std::max(2, static_cast<int>(L / 0.5));
@@ -45,13 +46,15 @@ void write_path_files(const Model& m, const std::filesystem::path& dir) {
       const Pose2N p = m.route->path.pose_at(s);
       f << s << ',' << p.x << ',' << p.y << ',' << p.psi << '\n';
     }
+    write_file_checked(dir / "path.csv", f.str());  // throws naming the file and errno
   }
   if (m.map) {
-    std::ofstream f(dir / "quays.csv");
+    std::ostringstream f;
     f << "polygon,x[m],y[m]\n";
     for (size_t q = 0; q < m.map->quays.size(); ++q) {
       for (const auto& v : m.map->quays[q].vertices) f << q << ',' << v.x << ',' << v.y << '\n';
     }
+    write_file_checked(dir / "quays.csv", f.str());
   }
 }
 

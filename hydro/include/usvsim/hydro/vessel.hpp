@@ -116,7 +116,7 @@ struct HullCoefficients {
   Eigen::Vector3d extra_linear_damping = Eigen::Vector3d::Zero();
   Eigen::Vector3d extra_quadratic_damping = Eigen::Vector3d::Zero();
   // Keep the added-mass Munk yaw moment -(A22 - A11) u_r v_r (Fossen 2021 eq. 6.44's C_A).
-  // Fossen's Otter model neglects it (otter.py: "CA[5,0] = CA[5,1] = 0").
+  // Fossen's otter.py of 2024-03 keeps it (earlier versions set CA[5,0] = CA[5,1] = 0).
   bool munk_moment = true;
   // Slender-body lift of the hull at its trailing edge (hull.hpp): the counterpart of the Munk
   // moment for a hull whose flow separates at the stern (a transom).
