@@ -18,39 +18,14 @@
 
 extern char** environ;
 
+#include "support/cli.hpp"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 namespace {
 
-const fs::path kSrc = USVSIM_SOURCE_DIR;
-const fs::path kBin = USVSIM_BINARY_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-fs::path tmp(const std::string& name) {
-  fs::path d = fs::path(USVSIM_TEST_TMP) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string plugin_path() {
-  return (kBin / "lib").string() + ":" + (kBin / "tests/plugins").string();
-}
-
-int usvsim(const std::string& args, const fs::path& log) {
-  const std::string cmd = "USVSIM_PLUGIN_PATH=" + plugin_path() + " " +
-                          (kBin / "bin/usvsim").string() + " " + args + " > " + log.string() +
-                          " 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+using namespace usvsim_test;
 
 TEST(DurableOutput, TelemetryWriteErrorFailsTheRun) {
   const fs::path dir = tmp("full_telemetry");

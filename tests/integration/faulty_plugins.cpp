@@ -14,36 +14,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli.hpp"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 namespace {
 
-const fs::path kSrc = USVSIM_SOURCE_DIR;
-const fs::path kBin = USVSIM_BINARY_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-fs::path tmp(const std::string& name) {
-  fs::path d = fs::path(USVSIM_TEST_TMP) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// Runs the CLI; returns its exit status (-1 when it did not exit normally).
-int usvsim(const std::string& args, const fs::path& log) {
-  const std::string cmd = "USVSIM_PLUGIN_PATH=" + (kBin / "lib").string() + ":" +
-                          (kBin / "tests/plugins").string() + " " + (kBin / "bin/usvsim").string() +
-                          " " + args + " > " + log.string() + " 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+using namespace usvsim_test;
 
 // Every line complete (ends with '\n') with as many fields as the header; returns the
 // number of data rows, or -1 when malformed.

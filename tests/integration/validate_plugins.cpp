@@ -10,27 +10,17 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli.hpp"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 namespace {
 
-const fs::path kSrc = USVSIM_SOURCE_DIR;
-const fs::path kBin = USVSIM_BINARY_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using namespace usvsim_test;
 
 int validate(const fs::path& file, const fs::path& log) {
-  const std::string cmd = "USVSIM_PLUGIN_PATH=" + (kBin / "lib").string() + ":" +
-                          (kBin / "tests/plugins").string() + " " + (kBin / "bin/usvsim").string() +
-                          " validate " + file.string() + " > " + log.string() + " 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return usvsim("validate " + file.string(), log);
 }
 
 struct Case {
