@@ -12,7 +12,8 @@ file(GLOB _hydro ${_root}/hydro/src/*.cpp)
 add_executable(fuzz_loaders fuzz_loaders.cpp
   ${_root}/engine/src/yaml_reader.cpp ${_root}/engine/src/scenario.cpp
   ${_root}/engine/src/map.cpp ${_root}/engine/src/vessel_asset.cpp ${_root}/engine/src/path.cpp
-  ${_root}/engine/src/dubins.cpp ${_hydro})
+  ${_root}/engine/src/dubins.cpp ${_root}/engine/src/guidance.cpp ${_root}/engine/src/allocation.cpp
+  ${_hydro})
 target_include_directories(fuzz_loaders PRIVATE ${_root}/engine/include ${_root}/hydro/include
   ${_root}/controllers/include)
 target_compile_options(fuzz_loaders PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
