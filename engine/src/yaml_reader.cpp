@@ -11,6 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 namespace usvsim {
 
 namespace {
@@ -71,10 +74,18 @@ std::string key_text(const YAML::Node& k) {
   return k.IsScalar() ? k.Scalar() : std::string("(non-scalar key)");
 }
 
+// A scenario file has a few hundred nodes; aliases can make a small file expand to an
+// exponential tree ("billion laughs": 8 lines of 10 aliases each = 10^8 nodes, 11 s to
+// walk). Every walk over a document (the duplicate-key check below, then the loaders) visits
+// the expanded tree, so the expansion is bounded once, here.
+constexpr long kMaxExpandedNodes = 100000;
+
 // yaml-cpp keeps every pair of a mapping, duplicates included, and a lookup finds the first:
-// a repeated key would be silently ignored. Records each repeat with both lines.
-void find_duplicate_keys(const YAML::Node& n, YamlFile& file, int depth = 0) {
-  if (depth > 64) return;
+// a repeated key would be silently ignored. Records each repeat with both lines. Returns
+// false when the walk passes kMaxExpandedNodes (`budget` counts down).
+bool find_duplicate_keys(const YAML::Node& n, YamlFile& file, long& budget, int depth = 0) {
+  if (--budget < 0) return false;
+  if (depth > 64) return true;
   if (n.IsMap()) {
     std::vector<std::pair<std::string, YAML::Mark>> seen;
     for (const auto& kv : n) {
@@ -90,11 +101,57 @@ void find_duplicate_keys(const YAML::Node& n, YamlFile& file, int depth = 0) {
           seen.emplace_back(k, kv.first.Mark());
         }
       }
-      find_duplicate_keys(kv.second, file, depth + 1);
+      if (!find_duplicate_keys(kv.second, file, budget, depth + 1)) return false;
     }
   } else if (n.IsSequence()) {
-    for (const auto& e : n) find_duplicate_keys(e, file, depth + 1);
+    for (const auto& e : n)
+      if (!find_duplicate_keys(e, file, budget, depth + 1)) return false;
   }
+  return true;
+}
+
+// Notes the position of the first node a parsed document emits, nothing else.
+class FirstMark final : public YAML::EventHandler {
+ public:
+  bool any = false;
+  YAML::Mark mark;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    note(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& m) {
+    if (!any) mark = m;
+    any = true;
+  }
+};
+
+// Where the second document of `text` starts, if it has one. yaml-cpp's LoadAll never
+// returns when a ',' follows a complete top-level document (`[a] ,`, `"x" ,`, `a` `...`
+// `,`; found by tests/fuzz): the parser hands out an empty document without consuming the
+// token, forever. Parsing at most two documents bounds that.
+std::optional<YAML::Mark> second_document(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  FirstMark first, second;
+  if (!parser.HandleNextDocument(first)) return std::nullopt;
+  if (!parser.HandleNextDocument(second)) return std::nullopt;
+  return second.any ? second.mark : YAML::Mark();
 }
 
 }  // namespace
@@ -189,18 +246,28 @@ YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
     }
   }
   try {
-    const auto docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      const YAML::Mark m = docs[1].Mark();
-      diags_.push_back(
-          {path_.string(), m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1,
-           "a second YAML document (a file holds one document; the first starts at "
-           "line " +
-               std::to_string(docs[0].Mark().is_null() ? 1 : docs[0].Mark().line + 1) + ")"});
+    root_ = YAML::Load(text);
+    if (const auto second = second_document(text)) {
+      const YAML::Mark& m = *second;
+      const auto at = static_cast<size_t>(m.pos);
+      const bool stray_comma = !m.is_null() && at < text.size() && text[at] == ',';
+      const int first_line = root_.Mark().is_null() ? 1 : root_.Mark().line + 1;
+      diags_.push_back({path_.string(), m.is_null() ? 0 : m.line + 1,
+                        m.is_null() ? 0 : m.column + 1,
+                        stray_comma ? "YAML syntax error: ',' after the end of the document "
+                                      "(outside any flow collection)"
+                                    : "a second YAML document (a file holds one document; "
+                                      "the first starts at line " +
+                                          std::to_string(first_line) + ")"});
       return;
     }
-    root_ = docs.empty() ? YAML::Node() : docs[0];
-    find_duplicate_keys(root_, *this);
+    long budget = kMaxExpandedNodes;
+    if (!find_duplicate_keys(root_, *this, budget)) {
+      diags_.push_back({path_.string(), 0, 0,
+                        "the document expands to more than " + std::to_string(kMaxExpandedNodes) +
+                            " nodes (aliases repeating aliases?): refused"});
+      return;
+    }
     if (!diags_.empty()) return;
     parsed_ = true;
   } catch (const YAML::Exception& e) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "usvsim/scenario.hpp"
 #include "usvsim/yaml_reader.hpp"
@@ -115,6 +116,46 @@ TEST(YamlStrict, CommaStartingADocumentIsASyntaxErrorNotAHang) {
     const auto f = write("comma.yaml", text);
     EXPECT_THAT(first_error(f), HasSubstr("a document cannot start with ','")) << text;
   }
+}
+
+// yaml-cpp 0.7's LoadAll hands out empty documents forever when a ',' follows a complete
+// top-level document (found by tests/fuzz in CI: a 10 s timeout, 1.5 GB): each is now an
+// error at the comma, after at most two documents are parsed.
+TEST(YamlStrict, CommaAfterACompleteDocumentIsASyntaxErrorNotAHang) {
+  struct Case {
+    std::string text;
+    int line, col;
+  };
+  for (const Case& c : std::vector<Case>{{"[a]\n,\n", 2, 1},
+                                         {"{name: a} ,\n", 1, 11},
+                                         {"\"x\" ,\n", 1, 5},
+                                         {"name: a\n...\n,\n", 3, 1}}) {
+    const auto f = write("comma2.yaml", c.text);
+    EXPECT_EQ(first_error(f), f.string() + ":" + std::to_string(c.line) + ":" +
+                                  std::to_string(c.col) +
+                                  ": error: YAML syntax error: ',' after the end of the document "
+                                  "(outside any flow collection)")
+        << c.text;
+  }
+}
+
+// Eight lines of ten aliases each expand to 10^8 nodes: refused after 10^5 instead of a walk
+// of 11 s (and exponentially more with each further line).
+TEST(YamlStrict, AliasExpansionIsBounded) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 8; ++i) {
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) text += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    text += "]\n";
+  }
+  const auto f = write("laughs.yaml", text);
+  EXPECT_THAT(first_error(f), HasSubstr("laughs.yaml: error: the document expands to more than "
+                                        "100000 nodes"));
+  // A modest use of aliases is still read (and then checked like any other key).
+  const auto g = write("alias_ok.yaml", kBase +
+                                            "x-current: &c {speed: 0.2, from_deg: 0}\n"
+                                            "environment:\n  current: *c\n");
+  EXPECT_THAT(first_error(g), HasSubstr("unknown key 'x-current'"));  // got past the bound
 }
 
 TEST(YamlStrict, ShippedScenariosStillLoad) {
