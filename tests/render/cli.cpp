@@ -26,15 +26,15 @@ TEST(RenderCli, RendersAPaperScenario) {
                            "--start 2 --duration 0.5 --frames '" +
                            (dir / "frames").string() + "'";
   ASSERT_EQ(run(base + " --quiet"), 0) << base;
-  // Frames at t = 2.0, 2.1, ..., 2.5 s.
-  for (int k = 0; k <= 5; ++k) {
+  // 0.5 s at 10 frames/s is round(0.5 * 10) = 5 frames, at t = 2.0, 2.1, ..., 2.4 s.
+  for (int k = 0; k < 5; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
     const RgbImage img = read_png(dir / "frames" / name);
     EXPECT_EQ(img.width, 320);
     EXPECT_EQ(img.height, 240);
   }
-  EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000006.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000005.png"));
   if (run("command -v ffmpeg") == 0) {
     EXPECT_EQ(run(base + " --quiet --camera top --out '" + (dir / "run.mp4").string() + "'"), 0);
     EXPECT_GT(std::filesystem::file_size(dir / "run.mp4"), 1000u);
@@ -45,7 +45,8 @@ TEST(RenderCli, RendersAPaperScenario) {
             0);
 }
 
-// The library entry point: frames at start + k / fps, to within half a physics step.
+// The library entry point: round(duration * fps) frames at start + k / fps, to within half a
+// physics step.
 TEST(RenderCli, RenderRunTimesFramesExactly) {
   auto model =
       compile(load_scenario(std::string(USVSIM_SOURCE_DIR) + "/scenarios/paper/calm.yaml"));
@@ -59,8 +60,8 @@ TEST(RenderCli, RenderRunTimesFramesExactly) {
   std::vector<double> times;
   o.progress = [&](long, double t) { times.push_back(t); };
   const RenderRunResult r = render_run(model, o);
-  ASSERT_EQ(r.frames, 6);
-  ASSERT_EQ(times.size(), 6u);
+  ASSERT_EQ(r.frames, 5);
+  ASSERT_EQ(times.size(), 5u);
   const double half_dt = 0.5 * model->spec.simulation.dt;
   for (std::size_t k = 0; k < times.size(); ++k)
     EXPECT_NEAR(times[k], 1.0 + 0.1 * static_cast<double>(k), half_dt + 1e-12);

@@ -74,6 +74,30 @@ TEST(RenderVideo, Mp4HasTheFramesSizeAndRate) {
   EXPECT_EQ(st["nb_read_frames"], std::to_string(kFrames));
 }
 
+// `render --duration D --fps f` writes N = round(D f) frames and a container that lasts N/f,
+// as ffprobe counts them (usvsim 0.1 wrote 151 frames, 5.033 s, for 5 s at 30 frames/s).
+TEST(RenderVideo, ClipHasDurationTimesFpsFramesExactly) {
+  if (!have_program("ffmpeg") || !have_program("ffprobe"))
+    GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
+  const std::filesystem::path exe = std::filesystem::path(USVSIM_BINARY_DIR) / "bin" / "usvsim";
+  const auto out = test::tmp_dir() / "exact.mp4";
+  std::filesystem::remove(out);
+  const std::string cmd = "'" + exe.string() + "' render '" + USVSIM_SOURCE_DIR +
+                          "/scenarios/paper/calm.yaml' --size 160x120 --fps 30 --duration 1 "
+                          "--quiet --out '" +
+                          out.string() + "' > /dev/null 2>&1; echo $?";
+  ASSERT_EQ(run(cmd), "0\n") << cmd;
+  const std::string json =
+      run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+          "stream=nb_read_frames:format=duration -of json '" +
+          out.string() + "'");
+  const auto j = nlohmann::json::parse(json, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << json;
+  EXPECT_EQ(j["streams"][0]["nb_read_frames"], "30") << json;
+  // The MP4 muxer stores durations in its time base (1/15360 s for 30 frames/s): exact.
+  EXPECT_NEAR(std::stod(j["format"]["duration"].get<std::string>()), 1.0, 1e-6) << json;
+}
+
 TEST(RenderVideo, MissingFfmpegIsAClearError) {
   ::unsetenv("USVSIM_FFMPEG");
   Mp4Options opts;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -90,9 +91,13 @@ RenderRunResult render_run(std::shared_ptr<const Model> model, const RenderRunOp
   RenderRunResult res;
   res.context = renderer.context().description();
   const auto wall0 = std::chrono::steady_clock::now();
-  for (long k = 0;; ++k) {
+  // A clip of duration D at f frames/s has N = round(D f) frames, frame k at start + k/f, so
+  // the container lasts exactly N/f (as every video tool counts it); without a duration the
+  // frames run to the end of the simulation. A clip shorter than one frame still has one.
+  const long n_frames = opts.duration ? std::max(1L, std::lround(*opts.duration * opts.fps))
+                                      : std::numeric_limits<long>::max();
+  for (long k = 0; k < n_frames; ++k) {
     const double rel = static_cast<double>(k) * dt_frame;
-    if (opts.duration && rel > *opts.duration + 1e-9) break;
     const double t = opts.start + rel;
     sim.advance_to(t);
     if (sim.done() && sim.time() < t - 0.5 * dt_frame) break;  // the run ended before t
