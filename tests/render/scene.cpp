@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 
 #include "render/test_scene.hpp"
+#include "usvsim/render/adapters.hpp"
 #include "usvsim/render/frames.hpp"
 #include "usvsim/render/renderer.hpp"
+#include "usvsim/vessel_asset.hpp"
 
 namespace usvsim::render {
 namespace {
@@ -255,6 +258,65 @@ TEST(RenderScene, GoldenChaseWaves) {
   test::expect_golden(r.read_rgb(), "chase_waves");
 }
 
+// The golden tolerance is loose enough for another Mesa and tight enough to notice what
+// matters: the same frame without the vessel, or with a flat sea, fails it.
+TEST(RenderScene, GoldenToleranceCatchesAMissingVesselAndAFlatSea) {
+  const auto gp = test::golden_path("chase_waves");
+  if (test::regen_golden() || !std::filesystem::exists(gp)) GTEST_SKIP() << "no golden yet";
+  const RgbImage ref = read_png(gp);
+  RenderOptions o = small_options(CameraMode::chase);
+  const HeightGridFn waves = AiryWave{}.provider();
+  const std::vector<double> thrust = {80.0, 40.0, -20.0};
+  const std::vector<Eigen::Vector2d> track = {
+      {-12.0, -2.0}, {-6.0, -1.5}, {-2.0, -0.6}, {0.4, 0.3}};
+  auto fails = [&](const test::ImageDiff& d) {
+    return d.frac_over > test::kMaxFracOver || d.mean_abs > test::kMaxMeanAbs;
+  };
+  {
+    Renderer r(o);
+    r.set_scene(test::test_scene());
+    r.draw(busy_frame(waves, thrust, track));
+    EXPECT_FALSE(fails(test::compare(r.read_rgb(), ref, test::kPixelTol)));  // the control
+  }
+  {
+    Renderer r(o);
+    StaticScene s = test::test_scene();
+    s.vessel = VesselVisual{};  // no hull, no fittings, no thrusters
+    r.set_scene(s);
+    r.draw(busy_frame(waves, {}, track));
+    const test::ImageDiff d = test::compare(r.read_rgb(), ref, test::kPixelTol);
+    EXPECT_TRUE(fails(d)) << "no vessel: " << 100.0 * d.frac_over << " % over, mean " << d.mean_abs;
+  }
+  {
+    Renderer r(o);
+    r.set_scene(test::test_scene());
+    FrameInput in = busy_frame(waves, thrust, track);
+    in.heights = nullptr;  // flat sea
+    in.pose.p_NB.z() = 0.05;
+    r.draw(in);
+    const test::ImageDiff d = test::compare(r.read_rgb(), ref, test::kPixelTol);
+    EXPECT_TRUE(fails(d)) << "flat sea: " << 100.0 * d.frac_over << " % over, mean " << d.mean_abs;
+  }
+}
+
+// vessel_visual() gives the V2500 a console, a mast and two GNSS antennas above its deck and
+// a pod at each of its three thrusters, inside the hull's length.
+TEST(RenderScene, V2500FittingsSitOnItsDeck) {
+  const auto vessel = load_vessel(std::string(USVSIM_SOURCE_DIR) + "/assets/vessels/v2500.yaml");
+  const VesselVisual v = vessel_visual(vessel);
+  int antennas = 0, pods = 0;
+  for (const Fitting& f : v.fittings) {
+    EXPECT_LT(std::abs(f.centre_B.x()) + f.half_extent_B.x(), 0.5 * vessel.length_oa + 0.2);
+    if (f.kind == Fitting::Kind::antenna) {
+      ++antennas;
+      EXPECT_LT(f.centre_B.z(), -0.5);  // well above the deck (z down)
+    }
+    if (f.kind == Fitting::Kind::pod) ++pods;
+  }
+  EXPECT_EQ(antennas, 2);
+  EXPECT_EQ(pods, 3);
+}
+
 TEST(RenderScene, FixedCameraSeesTheVessel) {
   RenderOptions o = small_options(CameraMode::fixed);
   o.hud = false;
@@ -265,12 +327,21 @@ TEST(RenderScene, FixedCameraSeesTheVessel) {
   r.set_scene(s);
   FrameInput in;
   r.draw(in);
-  // The vessel is where the camera looks: the centre pixel is hull-coloured (red dominant).
+  // The vessel is where the camera looks: the centre pixel shows the hull (deck, topsides or
+  // console), not the water the same camera sees there without a vessel.
   const auto c = r.project_N(Eigen::Vector3d(0.0, 0.0, -0.2));
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->x(), 160.0, 2.0);
-  const std::uint8_t* p = r.read_rgb().at(static_cast<int>(c->x()), static_cast<int>(c->y()));
-  EXPECT_GT(p[0], p[2] + 60) << int{p[0]} << "," << int{p[1]} << "," << int{p[2]};
+  const int px = static_cast<int>(c->x()), py = static_cast<int>(c->y());
+  const RgbImage with = r.read_rgb();
+  r.set_scene(StaticScene{});
+  r.draw(in);
+  const RgbImage without = r.read_rgb();
+  const std::uint8_t* p = with.at(px, py);
+  const std::uint8_t* q = without.at(px, py);
+  EXPECT_TRUE(test::is_ocean(q)) << int{q[0]} << "," << int{q[1]} << "," << int{q[2]};
+  EXPECT_FALSE(test::is_ocean(p)) << int{p[0]} << "," << int{p[1]} << "," << int{p[2]};
+  EXPECT_GT(std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]), 120);
 }
 
 TEST(RenderScene, HeaveRollAndPitchMoveTheHull) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "usvsim/render/adapters.hpp"
 #include "usvsim/render/image.hpp"
 #include "usvsim/render/renderer.hpp"
 #include "usvsim/render/scene.hpp"
@@ -60,6 +61,15 @@ inline VesselVisual test_vessel() {
   v.thrusters = {{{-1.1, -0.3, 0.15}, {std::cos(toe), std::sin(toe), 0.0}, 100.0, 60.0},
                  {{-1.1, 0.3, 0.15}, {std::cos(toe), -std::sin(toe), 0.0}, 100.0, 60.0},
                  {{0.95, 0.0, 0.1}, {0.0, 1.0, 0.0}, 25.0, 25.0}};
+  hydro::VesselParams p;  // the schematic superstructure and pods, as vessel_visual() makes them
+  p.hull = v.hull;
+  for (const auto& t : v.thrusters) {
+    hydro::ThrusterParams tp;
+    tp.position_B = t.p_B;
+    tp.direction_B = t.dir_B;
+    p.thrusters.push_back(tp);
+  }
+  v.fittings = schematic_fittings(p);
   return v;
 }
 

@@ -231,6 +231,20 @@ std::vector<std::uint32_t> triangulate_polygon(std::span<const Eigen::Vector2d> 
   return out;
 }
 
+void append_box(Mesh& mesh, const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extent) {
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  for (int k = 0; k < 8; ++k) {  // corner k: bit 0 -> +x, bit 1 -> +y, bit 2 -> +z
+    const Eigen::Vector3d sgn((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+    mesh.positions.push_back((centre + sgn.cwiseProduct(half_extent)).cast<float>());
+  }
+  // Two triangles per face (the lit shader is two-sided: winding does not matter).
+  constexpr std::uint32_t kFaces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                          {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  for (const auto& f : kFaces)
+    mesh.indices.insert(mesh.indices.end(), {base + f[0], base + f[1], base + f[2], base + f[0],
+                                             base + f[2], base + f[3]});
+}
+
 Mesh build_quay_mesh(const QuayVisual& quay) {
   std::vector<Eigen::Vector2d> o = quay.outline_N;
   if (o.size() > 1 && (o.front() - o.back()).norm() < 1e-9) o.pop_back();

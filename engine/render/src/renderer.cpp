@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -43,10 +44,14 @@ namespace {
 
 constexpr float kPathColour[3] = {1.0f, 0.82f, 0.10f};
 constexpr float kTrackColour[3] = {1.0f, 0.28f, 0.25f};
-constexpr float kHullColour[3] = {0.95f, 0.45f, 0.12f};    // topsides and deck
-constexpr float kBottomColour[3] = {0.50f, 0.10f, 0.10f};  // antifouling below z_B = 0
+constexpr float kHullColour[3] = {0.95f, 0.45f, 0.12f};      // deck
+constexpr float kTopsidesColour[3] = {0.80f, 0.82f, 0.84f};  // between the waterline and deck
+constexpr float kBottomColour[3] = {0.50f, 0.10f, 0.10f};    // antifouling below z_B = 0
 constexpr float kQuayColour[3] = {0.62f, 0.60f, 0.56f};
 constexpr float kJetColour[3] = {0.35f, 0.95f, 1.0f};
+// Fittings by Fitting::Kind: superstructure, mast, antenna, pod.
+constexpr float kFittingColour[4][3] = {
+    {0.86f, 0.87f, 0.88f}, {0.25f, 0.26f, 0.28f}, {0.97f, 0.97f, 0.95f}, {0.18f, 0.19f, 0.20f}};
 
 // Sun: azimuth 150 deg (from north, clockwise), elevation 35 deg.
 Eigen::Vector3d sun_direction_N() {
@@ -103,7 +108,8 @@ struct Program {
   GLuint id = 0;
   GLint vp = -1, inv_vp = -1, eye_pos = -1, sun = -1, eye = -1, view_dir = -1, ortho = -1, fog = -1;
   GLint origin = -1, spacing = -1, nx = -1, use_xy = -1, model = -1, colour = -1, colour_below = -1,
-        split_z = -1, viewport = -1, width = -1, font = -1, min_light = -1;
+        split_z = -1, viewport = -1, width = -1, font = -1, min_light = -1, deck_z = -1,
+        colour_deck = -1;
   void locate(const GlApi& gl) {
     auto l = [&](const char* n) { return gl.GetUniformLocation(id, n); };
     vp = l("u_vp");
@@ -122,6 +128,8 @@ struct Program {
     colour = l("u_colour");
     colour_below = l("u_colour_below");
     split_z = l("u_split_z");
+    deck_z = l("u_deck_z");
+    colour_deck = l("u_colour_deck");
     viewport = l("u_viewport");
     width = l("u_width");
     font = l("u_font");
@@ -170,8 +178,12 @@ struct Renderer::Impl {
   std::vector<OceanLevel> levels;  // finest first
   GLuint hull_vao = 0, hull_vbo = 0, hull_ibo = 0;
   GLsizei hull_count = 0;
+  float hull_deck_z = 0.0f;  // body z of the hull's highest point (z down)
   GLuint quay_vao = 0, quay_vbo = 0, quay_ibo = 0;
   GLsizei quay_count = 0;
+  GLuint fit_vao = 0, fit_vbo = 0, fit_ibo = 0;
+  GLsizei fit_count = 0;
+  GLsizei fit_first[5] = {0, 0, 0, 0, 0};  // index range of each Fitting::Kind
   DynBuffer path, track, jets, hud_buf;
   GLsizei path_count = 0;
   std::vector<Eigen::Vector2d> path_pts;  // the path, at most 1 m between points
@@ -559,6 +571,23 @@ void Renderer::set_scene(const StaticScene& scene) {
     count = static_cast<GLsizei>(m.indices.size());
   };
   upload_mesh(hull, d.hull_vao, d.hull_vbo, d.hull_ibo, d.hull_count);
+  d.hull_deck_z = 0.0f;
+  for (const auto& p : hull.positions) d.hull_deck_z = std::min(d.hull_deck_z, p.z());
+  Mesh fittings;  // grouped by kind, one colour per index range
+  for (int kind = 0; kind < 4; ++kind) {
+    d.fit_first[kind] = static_cast<GLsizei>(fittings.indices.size());
+    for (std::size_t i = 0; i < scene.vessel.fittings.size(); ++i) {
+      const Fitting& f = scene.vessel.fittings[i];
+      if (static_cast<int>(f.kind) != kind) continue;
+      if (!f.centre_B.allFinite() || !(f.half_extent_B.minCoeff() > 0.0) ||
+          !f.half_extent_B.allFinite())
+        throw std::invalid_argument("fitting " + std::to_string(i) +
+                                    ": centre must be finite and half extents > 0");
+      append_box(fittings, f.centre_B, f.half_extent_B);
+    }
+  }
+  d.fit_first[4] = static_cast<GLsizei>(fittings.indices.size());
+  upload_mesh(fittings, d.fit_vao, d.fit_vbo, d.fit_ibo, d.fit_count);
   Mesh all_quays;
   for (const Mesh& q : quays) {
     const auto base = static_cast<std::uint32_t>(all_quays.positions.size());
@@ -592,7 +621,7 @@ void append_arrow(std::vector<float>& out, const Eigen::Vector3d& from, const Ei
   const Eigen::Vector3d a = dir.normalized();
   const Eigen::Vector3d u = a.unitOrthogonal();
   const Eigen::Vector3d v = a.cross(u);
-  const double shaft = 0.04 + 0.02 * len, head = 2.5 * shaft;
+  const double shaft = 0.02 + 0.03 * len, head = 2.5 * shaft;
   const double l_shaft = 0.65 * len;
   auto put = [&](const Eigen::Vector3d& p) {
     out.insert(out.end(),
@@ -781,13 +810,31 @@ void Renderer::draw(const FrameInput& in) {
   const Eigen::Matrix4f model_f = to_float(model);
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
   gl.Uniform1f(d.lit.min_light, 0.0f);
+  gl.Uniform1f(d.lit.deck_z, -1e30f);  // only the hull has a deck
   if (d.hull_count > 0) {
     gl.UniformMatrix4fv(d.lit.model, 1, GL_FALSE, model_f.data());
-    gl.Uniform3f(d.lit.colour, kHullColour[0], kHullColour[1], kHullColour[2]);
+    gl.Uniform3f(d.lit.colour, kTopsidesColour[0], kTopsidesColour[1], kTopsidesColour[2]);
+    gl.Uniform3f(d.lit.colour_deck, kHullColour[0], kHullColour[1], kHullColour[2]);
+    gl.Uniform1f(d.lit.deck_z, d.hull_deck_z + 0.01f);  // the deck and a 1 cm sheer strake
     gl.Uniform3f(d.lit.colour_below, kBottomColour[0], kBottomColour[1], kBottomColour[2]);
     gl.Uniform1f(d.lit.split_z, 0.0f);
     gl.BindVertexArray(d.hull_vao);
     gl.DrawElements(GL_TRIANGLES, d.hull_count, GL_UNSIGNED_INT, nullptr);
+    gl.Uniform1f(d.lit.deck_z, -1e30f);
+  }
+  if (d.fit_count > 0) {
+    gl.UniformMatrix4fv(d.lit.model, 1, GL_FALSE, model_f.data());
+    gl.Uniform1f(d.lit.split_z, 1e30f);
+    gl.BindVertexArray(d.fit_vao);
+    for (int kind = 0; kind < 4; ++kind) {
+      const GLsizei n = d.fit_first[kind + 1] - d.fit_first[kind];
+      if (n == 0) continue;
+      const float* c = kFittingColour[kind];
+      gl.Uniform3f(d.lit.colour, c[0], c[1], c[2]);
+      gl.DrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT,
+                      reinterpret_cast<const void*>(static_cast<std::uintptr_t>(
+                          d.fit_first[kind] * static_cast<GLsizei>(sizeof(std::uint32_t)))));
+    }
   }
   if (d.quay_count > 0) {
     gl.UniformMatrix4fv(d.lit.model, 1, GL_FALSE, identity.data());

@@ -126,13 +126,15 @@ in float v_zm;
 uniform vec3 u_colour;
 uniform vec3 u_colour_below;  // used where the model z exceeds u_split_z
 uniform float u_split_z;
+uniform vec3 u_colour_deck;   // used where the model z is below u_deck_z (above the deck edge)
+uniform float u_deck_z;
 uniform float u_min_light;
 out vec4 o_colour;
 void main() {
   vec3 n = normalize(cross(dFdx(v_p), dFdy(v_p)));
   vec3 v = to_eye(v_p);
   if (dot(n, v) < 0.0) n = -n;
-  vec3 base = v_zm > u_split_z ? u_colour_below : u_colour;
+  vec3 base = v_zm > u_split_z ? u_colour_below : (v_zm < u_deck_z ? u_colour_deck : u_colour);
   float light = max(u_min_light, 0.38 + 0.12 * max(-n.z, 0.0) + 0.6 * max(dot(n, u_sun), 0.0));
   o_colour = vec4(haze(base * light, v_p), 1.0);
 }

@@ -17,6 +17,10 @@ namespace usvsim::render {
 // with its forward limit as the scale of reverse thrust.
 VesselVisual vessel_visual(const hydro::VesselParams& vessel);
 
+// A schematic superstructure (console, mast, antenna bar with two GNSS antennas) sized from
+// the hull's length, beam and deck height, and a pod at each thruster. Visual only.
+std::vector<Fitting> schematic_fittings(const hydro::VesselParams& vessel);
+
 // Quay polygons of a harbour map as walls from bottom_z_N (below the water) to top_z_N.
 std::vector<QuayVisual> quay_visuals(const HarbourMap& map, double top_z_N = -1.0,
                                      double bottom_z_N = 3.0);

@@ -29,6 +29,9 @@ Mesh build_hull_mesh(std::span<const hydro::HullSection> sections);
 // Throws std::invalid_argument for fewer than three points or top_z_N >= bottom_z_N.
 Mesh build_quay_mesh(const QuayVisual& quay);
 
+// Appends an axis-aligned box (12 triangles) with the given centre and half extents.
+void append_box(Mesh& mesh, const Eigen::Vector3d& centre, const Eigen::Vector3d& half_extent);
+
 // Triangulates a simple polygon (either orientation) by ear clipping: indices into `poly`,
 // 3 per triangle, n - 2 triangles. Falls back to a fan if the polygon is not simple.
 std::vector<std::uint32_t> triangulate_polygon(std::span<const Eigen::Vector2d> poly);

@@ -35,9 +35,9 @@ struct CameraOptions {
   // chase: eye `chase_distance` behind the vessel along its (smoothed) heading and
   // `chase_height` above the mean water level, looking at a point `chase_look_ahead` ahead of
   // the vessel on the mean water level. Heading smoothing: first-order lag, time constant s.
-  double chase_distance = 9.0;
-  double chase_height = 4.0;
-  double chase_look_ahead = 2.0;
+  double chase_distance = 7.0;
+  double chase_height = 3.0;
+  double chase_look_ahead = 3.0;
   double chase_heading_tau = 1.5;
   // top: orthographic, north up, east right, `top_half_height` metres from the image centre
   // to its top edge; centred on the vessel, or on top_centre_N with top_fixed_centre.
@@ -68,7 +68,7 @@ struct RenderOptions {
   CameraOptions camera;
   OceanOptions ocean;
   bool hud = true;
-  double jet_length = 1.5;     // m, length of a thruster jet at rated thrust
+  double jet_length = 0.6;     // m, length of a thruster jet at rated thrust
   float line_width_px = 0.0f;  // path and track lines; 0: height / 300, at least 1.5
 };
 

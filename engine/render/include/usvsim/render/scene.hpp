@@ -29,12 +29,23 @@ struct ThrusterVisual {
   double max_reverse = 1.0;                          // N, > 0 (magnitude)
 };
 
+// A box on the vessel, in the body frame, drawn in the colour of its kind: the schematic
+// superstructure (console, mast, GNSS antennas) and the thruster pods, so that a vessel reads
+// as a vessel from the chase camera. Visual only: the physics never sees them.
+struct Fitting {
+  enum class Kind { superstructure, mast, antenna, pod };
+  Kind kind = Kind::superstructure;
+  Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_extent_B = Eigen::Vector3d::Constant(0.1);  // m, > 0
+};
+
 struct VesselVisual {
   // The physics' own hull sections (strip theory: polygons in the body (y, z) plane at
   // stations x_B, z down; either orientation, a repeated last point is ignored), so what is
   // drawn is what floats. At least 2 (any order: sorted by x_B); dx is not used.
   std::vector<hydro::HullSection> hull;
   std::vector<ThrusterVisual> thrusters;
+  std::vector<Fitting> fittings;  // optional (vessel_visual() makes them from the asset)
 };
 
 // A quay: a polygon in the horizontal NED plane (any orientation, simple, not necessarily
