@@ -1,7 +1,7 @@
 // usvsim render SCENARIO [--out FILE.mp4] [--frames DIR] [--size 1280x720] [--fps 30]
 //                        [--start S] [--duration S] [--camera chase|top|fixed]
 //                        [--backend osmesa|egl|auto] [--map-view] [--top-span M] [--msaa N]
-//                        [--seed N] [--quiet]
+//                        [--overlay none|hud|full] [--seed N] [--quiet]
 // Runs the scenario and renders it off-screen (render::render_run): frames at exact times
 // start + k / fps, the simulation stepping at its own dt in between; an H.264 MP4 through
 // ffmpeg and/or PNG frames. Exit 0 on success, 1 on a render, encoder or run failure (main
@@ -35,6 +35,7 @@ struct RenderArgs {
   bool map_view = false;
   double top_span = 0.0;  // m, 0: the renderer's default
   int msaa = 0;
+  std::string overlay = "full";  // none, hud (text panel), full (hud + strip chart + minimap)
   int64_t seed = -1;
   bool quiet = false;
 };
@@ -77,6 +78,11 @@ usvsim::cli::CommandRegistrar reg{
       sub->add_option("--msaa", a->msaa,
                       "multisample anti-aliasing samples (0: off; 4x is ~3x slower)")
           ->check(CLI::Range(0, 16));
+      sub->add_option("--overlay", a->overlay,
+                      "none, hud (text panel) or full (hud, a strip chart of XTE and thrust over "
+                      "the last 60 s, a minimap)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"none", "hud", "full"}));
       sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)");
       sub->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
       return [a]() -> int {
@@ -117,6 +123,8 @@ usvsim::cli::CommandRegistrar reg{
         }
         ro.render.backend = render::parse_backend(a->backend);
         ro.render.samples = a->msaa;
+        ro.render.hud = a->overlay != "none";
+        ro.render.charts = a->overlay == "full";
         render::apply_scenario_camera(*model, ro.render.camera);
         if (!a->camera.empty()) ro.render.camera.mode = render::parse_camera(a->camera);
         if (a->top_span > 0.0) ro.render.camera.top_half_height = 0.5 * a->top_span;

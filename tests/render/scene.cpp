@@ -317,6 +317,45 @@ TEST(RenderScene, V2500FittingsSitOnItsDeck) {
   EXPECT_EQ(pods, 3);
 }
 
+// The `full` overlay: the strip chart (bottom left) draws the recorded XTE history in yellow
+// and the minimap (bottom right) the path; without charts neither region has those pixels.
+TEST(RenderScene, ChartsDrawTheRecordedHistoryAndAMinimap) {
+  RenderOptions o = small_options(CameraMode::top);
+  o.hud = false;
+  auto yellow = [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 170 && p[2] < 90; };
+  auto white = [](const std::uint8_t* p) { return p[0] > 170 && p[1] > 170 && p[2] > 170; };
+  RgbImage img[2];
+  for (int charts = 0; charts < 2; ++charts) {
+    o.charts = charts == 1;
+    Renderer r(o);
+    StaticScene s;
+    s.vessel = test::test_vessel();
+    s.path_N = {{-40.0, 0.0}, {40.0, 0.0}, {40.0, 30.0}};
+    r.set_scene(s);
+    FrameInput in;
+    for (int k = 0; k < 300; ++k) {  // 30 s of a sinusoidal XTE of 1 m
+      in.t = 0.1 * k;
+      in.hud.cross_track_error = std::sin(0.5 * in.t);
+      r.record(in);
+    }
+    in.t = 30.0;
+    r.draw(in);
+    img[charts] = r.read_rgb();
+  }
+  // Pixels of a colour with the charts that are not of it without them, in a region.
+  auto added = [&](int x0, int y0, int x1, int y1, auto pred) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += pred(img[1].at(x, y)) && !pred(img[0].at(x, y)) ? 1 : 0;
+    return n;
+  };
+  const int w = img[0].width, h = img[0].height;
+  // 30 s of a 60 s window: a 1 px trace across half of the chart's ~100 px plot width.
+  EXPECT_GT(added(0, h / 2, w / 2, h, yellow), 40);
+  EXPECT_GT(added(w * 2 / 3, h / 2, w, h, white), 60);      // the minimap's path, three legs
+  EXPECT_EQ(added(w / 3, 0, w * 2 / 3, h / 2, yellow), 0);  // nothing elsewhere
+}
+
 TEST(RenderScene, FixedCameraSeesTheVessel) {
   RenderOptions o = small_options(CameraMode::fixed);
   o.hud = false;

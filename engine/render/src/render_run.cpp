@@ -86,6 +86,15 @@ RenderRunResult render_run(std::shared_ptr<const Model> model, const RenderRunOp
     sim.advance_to(static_cast<double>(k) * dt_frame);  // the track before the first frame
     const VesselPose p = pose_now();
     track.emplace_back(p.p_NB.x(), p.p_NB.y());
+    if (ro.charts) {  // and the charts' history
+      const Snapshot& s = sim.snapshot();
+      FrameInput in;
+      in.t = sim.time();
+      in.pose = p;
+      if (sim.time() > 0.0) in.thrust = s.thrust;
+      if (s.has_path) in.hud.cross_track_error = s.xte;
+      renderer.record(in);
+    }
   }
 
   RenderRunResult res;

@@ -190,6 +190,16 @@ struct Renderer::Impl {
   GLuint font_tex = 0;
   std::vector<float> scratch;  // reused for dynamic uploads
   std::vector<ThrusterVisual> thrusters;
+  // Chart history: a ring of samples at least kChartStep apart (so any fps fits the window).
+  struct ChartSample {
+    double t = 0.0;
+    float xte = 0.0f;
+    float thrust[3] = {0.0f, 0.0f, 0.0f};  // thrust / limit, first three thrusters
+  };
+  static constexpr std::size_t kChartCap = 2048;
+  std::vector<ChartSample> chart = std::vector<ChartSample>(kChartCap);
+  std::size_t chart_head = 0, chart_n = 0;
+  Eigen::AlignedBox2d path_box;
 
   CameraRig rig;
   CameraView view;
@@ -198,6 +208,29 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> rgba;
 
   explicit Impl(const RenderOptions& o) : rig(o.camera) {}
+
+  // Adds a chart sample: at most 600 over the window, restarted when t goes back.
+  void record(const FrameInput& in, double window) {
+    const double step = window / 600.0;
+    const std::size_t last = (chart_head + kChartCap - 1) % kChartCap;
+    if (chart_n > 0 && in.t < chart[last].t - 1e-9) chart_n = 0;
+    if (chart_n == 0 || in.t >= chart[last].t + step - 1e-9) {
+      ChartSample& c = chart[chart_head];
+      c.t = in.t;
+      c.xte = std::isfinite(in.hud.cross_track_error) ? static_cast<float>(in.hud.cross_track_error)
+                                                      : std::numeric_limits<float>::quiet_NaN();
+      for (std::size_t i = 0; i < 3; ++i) {
+        c.thrust[i] = std::numeric_limits<float>::quiet_NaN();
+        if (i < in.thrust.size() && std::isfinite(in.thrust[i])) {
+          const ThrusterVisual& tv = thrusters[i];
+          c.thrust[i] = static_cast<float>(in.thrust[i] /
+                                           (in.thrust[i] >= 0.0 ? tv.max_forward : tv.max_reverse));
+        }
+      }
+      chart_head = (chart_head + 1) % kChartCap;
+      chart_n = std::min(chart_n + 1, kChartCap);
+    }
+  }
 
   void upload(DynBuffer& b, const void* data, std::size_t bytes) const {
     gl->BindBuffer(GL_ARRAY_BUFFER, b.vbo);
@@ -610,6 +643,9 @@ void Renderer::set_scene(const StaticScene& scene) {
     d.path_pts.push_back(p);
   }
   d.path_count = static_cast<GLsizei>(d.path_pts.size());
+  d.path_box.setEmpty();
+  for (const auto& p : d.path_pts) d.path_box.extend(p);
+  d.chart_n = 0;
   gl.check("set_scene");
 }
 
@@ -657,7 +693,24 @@ void append_quad(std::vector<float>& out, float x0, float y0, float x1, float y1
     out.insert(out.end(), {p[0], p[1], p[2], p[3], rgba[0], rgba[1], rgba[2], rgba[3]});
 }
 
+// A line segment of `width` pixels as two solid HUD triangles.
+void append_segment(std::vector<float>& out, float x0, float y0, float x1, float y1, float width,
+                    const float rgba[4]) {
+  const float dx = x1 - x0, dy = y1 - y0;
+  const float len = std::sqrt(dx * dx + dy * dy);
+  if (!(len > 1e-4f)) return;
+  const float nx = -dy / len * 0.5f * width, ny = dx / len * 0.5f * width;
+  const float q[6][2] = {{x0 + nx, y0 + ny}, {x1 + nx, y1 + ny}, {x1 - nx, y1 - ny},
+                         {x0 + nx, y0 + ny}, {x1 - nx, y1 - ny}, {x0 - nx, y0 - ny}};
+  for (const auto& p : q)
+    out.insert(out.end(), {p[0], p[1], -1.0f, -1.0f, rgba[0], rgba[1], rgba[2], rgba[3]});
+}
+
 }  // namespace
+
+void Renderer::record(const FrameInput& in) {
+  if (opts_.charts) impl_->record(in, opts_.chart_window_s);
+}
 
 void Renderer::draw(const FrameInput& in) {
   Impl& d = *impl_;
@@ -881,36 +934,17 @@ void Renderer::draw(const FrameInput& in) {
     gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(d.scratch.size() / 3));
   }
 
-  // 7. HUD.
-  if (opts_.hud) {
+  // 7. HUD and charts.
+  if (opts_.charts) d.record(in, opts_.chart_window_s);
+  if (opts_.hud || opts_.charts) {
     const HudInfo& hud = in.hud;
-    char lines[6][96];
-    int nl = 0;
-    std::snprintf(lines[nl++], sizeof lines[0], "t      %8.2f s", in.t);
-    if (std::isfinite(hud.speed))
-      std::snprintf(lines[nl++], sizeof lines[0], "speed  %8.2f m/s", hud.speed);
-    if (std::isfinite(hud.cross_track_error))
-      std::snprintf(lines[nl++], sizeof lines[0], "XTE    %+8.2f m", hud.cross_track_error);
-    if (!hud.controller.empty())
-      std::snprintf(lines[nl++], sizeof lines[0], "ctrl   %.80s", hud.controller.c_str());
-    if (!hud.case_name.empty())
-      std::snprintf(lines[nl++], sizeof lines[0], "case   %.80s", hud.case_name.c_str());
     const int s = std::max(1, d.h / 300);
     const float cw = static_cast<float>(font::kCellW * s),
                 ch = static_cast<float>((font::kCellH + 2) * s);
     const float pad = static_cast<float>(4 * s);
-    std::size_t cols = 0;
-    for (int i = 0; i < nl; ++i) cols = std::max(cols, std::strlen(lines[i]));
-    for (const auto& e : hud.extra_lines)
-      cols = std::max(cols, std::min<std::size_t>(e.size(), 80));
-    const std::size_t rows = static_cast<std::size_t>(nl) + hud.extra_lines.size();
-    d.scratch.clear();
     const float bg[4] = {0.0f, 0.0f, 0.0f, 0.45f};
     const float fg[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-    const float x0 = pad, y0 = pad;
-    append_quad(d.scratch, x0, y0, x0 + 2 * pad + cw * static_cast<float>(cols),
-                y0 + 2 * pad + ch * static_cast<float>(rows) - static_cast<float>(2 * s), -1, -1,
-                -1, -1, bg);
+    d.scratch.clear();
     auto text = [&](const char* str, std::size_t len, float x, float y) {
       for (std::size_t k = 0; k < len && str[k] != '\0'; ++k) {
         int c = static_cast<unsigned char>(str[k]);
@@ -929,11 +963,125 @@ void Renderer::draw(const FrameInput& in) {
         x += cw;
       }
     };
-    float y = y0 + pad;
-    for (int i = 0; i < nl; ++i, y += ch) text(lines[i], 96, x0 + pad, y);
-    for (const auto& e : hud.extra_lines) {
-      text(e.c_str(), std::min<std::size_t>(e.size(), 80), x0 + pad, y);
-      y += ch;
+    if (opts_.hud) {
+      char lines[6][96];
+      int nl = 0;
+      std::snprintf(lines[nl++], sizeof lines[0], "t      %8.2f s", in.t);
+      if (std::isfinite(hud.speed))
+        std::snprintf(lines[nl++], sizeof lines[0], "speed  %8.2f m/s", hud.speed);
+      if (std::isfinite(hud.cross_track_error))
+        std::snprintf(lines[nl++], sizeof lines[0], "XTE    %+8.2f m", hud.cross_track_error);
+      if (!hud.controller.empty())
+        std::snprintf(lines[nl++], sizeof lines[0], "ctrl   %.80s", hud.controller.c_str());
+      if (!hud.case_name.empty())
+        std::snprintf(lines[nl++], sizeof lines[0], "case   %.80s", hud.case_name.c_str());
+      std::size_t cols = 0;
+      for (int i = 0; i < nl; ++i) cols = std::max(cols, std::strlen(lines[i]));
+      for (const auto& e : hud.extra_lines)
+        cols = std::max(cols, std::min<std::size_t>(e.size(), 80));
+      const std::size_t rows = static_cast<std::size_t>(nl) + hud.extra_lines.size();
+      const float x0 = pad, y0 = pad;
+      append_quad(d.scratch, x0, y0, x0 + 2 * pad + cw * static_cast<float>(cols),
+                  y0 + 2 * pad + ch * static_cast<float>(rows) - static_cast<float>(2 * s), -1, -1,
+                  -1, -1, bg);
+      float y = y0 + pad;
+      for (int i = 0; i < nl; ++i, y += ch) text(lines[i], 96, x0 + pad, y);
+      for (const auto& e : hud.extra_lines) {
+        text(e.c_str(), std::min<std::size_t>(e.size(), 80), x0 + pad, y);
+        y += ch;
+      }
+    }
+    if (opts_.charts) {
+      const float W = static_cast<float>(d.w), H = static_cast<float>(d.h);
+      const float cl = std::max(1.0f, static_cast<float>(s));  // chart line width, px
+      // Strip chart, bottom left: XTE (yellow, symmetric static_cast<float>(s), at least +-0.5 m)
+      // and thrust / limit in [-1, 1] (stern left orange, stern right magenta, bow cyan).
+      const float cw0 = 0.34f * W, ch0 = 0.2f * H;
+      const float x0 = pad, y0 = H - pad - ch0, x1 = x0 + cw0, y1 = H - pad;
+      append_quad(d.scratch, x0, y0, x1, y1, -1, -1, -1, -1, bg);
+      const float px0 = x0 + pad, px1 = x1 - pad;
+      const float row_h = 0.5f * (ch0 - 3.0f * pad - 2.0f * ch);
+      const float xa0 = y0 + pad + ch, xa1 = xa0 + row_h;   // XTE plot rows
+      const float ta0 = xa1 + pad + ch, ta1 = ta0 + row_h;  // thrust plot rows
+      double xte_max = 0.5;
+      const double t_now = in.t, t_first = t_now - opts_.chart_window_s;
+      for (std::size_t k = 0; k < d.chart_n; ++k) {
+        const auto& c = d.chart[(d.chart_head + Impl::kChartCap - d.chart_n + k) % Impl::kChartCap];
+        if (std::isfinite(c.xte)) xte_max = std::max(xte_max, std::abs(static_cast<double>(c.xte)));
+      }
+      xte_max = std::ceil(xte_max * 2.0) / 2.0;  // in 0.5 m steps
+      char label[48];
+      std::snprintf(label, sizeof label, "XTE (+/-%.1f m), last %g s", xte_max,
+                    opts_.chart_window_s);
+      text(label, sizeof label, px0, y0 + pad);
+      text("thrust / limit", 15, px0, xa1 + pad);
+      const float axis[4] = {1.0f, 1.0f, 1.0f, 0.35f};
+      append_segment(d.scratch, px0, 0.5f * (xa0 + xa1), px1, 0.5f * (xa0 + xa1), cl, axis);
+      append_segment(d.scratch, px0, 0.5f * (ta0 + ta1), px1, 0.5f * (ta0 + ta1), cl, axis);
+      auto xpix = [&](double t) {
+        return px0 + static_cast<float>((t - t_first) / opts_.chart_window_s) * (px1 - px0);
+      };
+      constexpr float kTraceColour[4][4] = {{1.0f, 0.85f, 0.1f, 1.0f},
+                                            {1.0f, 0.55f, 0.15f, 1.0f},
+                                            {0.95f, 0.35f, 0.9f, 1.0f},
+                                            {0.35f, 0.95f, 1.0f, 1.0f}};
+      for (int trace = 0; trace < 4; ++trace) {
+        float prev_x = 0.0f, prev_y = 0.0f;
+        bool have = false;
+        for (std::size_t k = 0; k < d.chart_n; ++k) {
+          const auto& c =
+              d.chart[(d.chart_head + Impl::kChartCap - d.chart_n + k) % Impl::kChartCap];
+          if (c.t < t_first) continue;
+          const float v = trace == 0 ? c.xte : c.thrust[trace - 1];
+          if (!std::isfinite(v)) {
+            have = false;
+            continue;
+          }
+          const float fx = xpix(c.t);
+          const float fy = trace == 0
+                               ? 0.5f * (xa0 + xa1) - 0.5f * row_h * v / static_cast<float>(xte_max)
+                               : 0.5f * (ta0 + ta1) - 0.5f * row_h * std::clamp(v, -1.0f, 1.0f);
+          if (have) append_segment(d.scratch, prev_x, prev_y, fx, fy, cl, kTraceColour[trace]);
+          prev_x = fx;
+          prev_y = fy;
+          have = true;
+        }
+      }
+      // Minimap, bottom right: the path (white), the track (red), the vessel (yellow), north up.
+      const float ms = 0.3f * H;
+      const float mx0 = W - pad - ms, my0 = H - pad - ms, mx1 = W - pad, my1 = H - pad;
+      append_quad(d.scratch, mx0, my0, mx1, my1, -1, -1, -1, -1, bg);
+      Eigen::AlignedBox2d box = d.path_box;
+      box.extend(Eigen::Vector2d(in.pose.p_NB.x(), in.pose.p_NB.y()));
+      const Eigen::Vector2d map_centre = box.center();
+      const double span = std::max(20.0, 1.1 * box.sizes().maxCoeff());
+      const double k_px = static_cast<double>(ms - 2.0f * pad) / span;
+      auto mpix = [&](const Eigen::Vector2d& p) {  // north up, east right
+        return Eigen::Vector2f(
+            0.5f * (mx0 + mx1) + static_cast<float>((p.y() - map_centre.y()) * k_px),
+            0.5f * (my0 + my1) - static_cast<float>((p.x() - map_centre.x()) * k_px));
+      };
+      const float white[4] = {0.9f, 0.9f, 0.9f, 0.9f}, red[4] = {1.0f, 0.3f, 0.25f, 1.0f};
+      for (std::size_t i = 1; i < d.path_pts.size(); ++i) {
+        const auto a = mpix(d.path_pts[i - 1]), b = mpix(d.path_pts[i]);
+        append_segment(d.scratch, a.x(), a.y(), b.x(), b.y(), cl, white);
+      }
+      const std::size_t stride = std::max<std::size_t>(1, in.track_N.size() / 2000);
+      for (std::size_t i = stride; i < in.track_N.size(); i += stride) {
+        const auto a = mpix(in.track_N[i - stride]), b = mpix(in.track_N[i]);
+        append_segment(d.scratch, a.x(), a.y(), b.x(), b.y(), cl, red);
+      }
+      const auto v = mpix(Eigen::Vector2d(in.pose.p_NB.x(), in.pose.p_NB.y()));
+      const float yellow[4] = {1.0f, 0.9f, 0.1f, 1.0f};
+      const float r = 3.0f * cl;
+      const Eigen::Vector2f head(static_cast<float>(std::sin(in.pose.yaw)),
+                                 -static_cast<float>(std::cos(in.pose.yaw)));
+      const Eigen::Vector2f side(-head.y(), head.x());
+      const Eigen::Vector2f tip = v + 2.0f * r * head, l = v - r * head + r * side,
+                            rr = v - r * head - r * side;
+      append_segment(d.scratch, l.x(), l.y(), tip.x(), tip.y(), cl, yellow);
+      append_segment(d.scratch, rr.x(), rr.y(), tip.x(), tip.y(), cl, yellow);
+      append_segment(d.scratch, l.x(), l.y(), rr.x(), rr.y(), cl, yellow);
     }
     gl.Disable(GL_DEPTH_TEST);
     gl.Enable(GL_BLEND);

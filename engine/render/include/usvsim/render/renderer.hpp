@@ -68,6 +68,11 @@ struct RenderOptions {
   CameraOptions camera;
   OceanOptions ocean;
   bool hud = true;
+  // Charts (the `full` overlay): a strip chart of the cross-track error and each thruster's
+  // thrust / limit over the last `chart_window_s`, bottom left, and a minimap of the path,
+  // the track and the vessel, bottom right. The history comes from the frames drawn.
+  bool charts = false;
+  double chart_window_s = 60.0;
   double jet_length = 0.6;     // m, length of a thruster jet at rated thrust
   float line_width_px = 0.0f;  // path and track lines; 0: height / 300, at least 1.5
 };
@@ -88,6 +93,10 @@ class Renderer {
   // Draws one frame. Throws std::invalid_argument when thrust is neither empty nor one value
   // per thruster, and std::runtime_error on a GL error.
   void draw(const FrameInput& in);
+
+  // Adds the charts' sample of `in` without drawing (the history before the first frame);
+  // draw() records its own. Nothing without RenderOptions::charts.
+  void record(const FrameInput& in);
 
   // The last frame as RGB, top row first. The reference stays valid until the next call.
   const RgbImage& read_rgb();
