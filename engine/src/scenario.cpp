@@ -85,6 +85,10 @@ void read_sensors(MapReader m, SensorSpec& s) {
       m.number("heading_sigma_deg", s.heading_sigma_deg, Range::closed(0.0, 10.0, "deg"));
   s.velocity_sigma = m.number("velocity_sigma", s.velocity_sigma, Range::closed(0.0, 2.0, "m/s"));
   s.yaw_rate_sigma = m.number("yaw_rate_sigma", s.yaw_rate_sigma, Range::closed(0.0, 1.0, "rad/s"));
+  s.wave_filter_omega =
+      m.number("wave_filter_omega", s.wave_filter_omega, Range::closed(0.0, 10.0, "rad/s"));
+  s.wave_filter_zeta =
+      m.number("wave_filter_zeta", s.wave_filter_zeta, Range::closed(0.0, 1.0, ""));
   m.finish();
 }
 

@@ -112,7 +112,8 @@ struct Simulation::Impl {
         opt(o),
         current(model->current),
         wind(model->wind, hydro::stream_seed(model->spec.seed, "gusts")),
-        sensors(model->spec.sensors, hydro::stream_seed(model->spec.seed, "sensors")),
+        sensors(model->spec.sensors, hydro::stream_seed(model->spec.seed, "sensors"),
+                model->spec.simulation.controller_period),
         metrics(model->vessel.thrusters.size()) {
     const ScenarioSpec& spec = model->spec;
     wall0 = std::chrono::steady_clock::now();

@@ -70,6 +70,10 @@ struct SensorSpec {
   double heading_sigma_deg = 0.1;  // deg
   double velocity_sigma = 0.01;    // m/s, body velocity noise
   double yaw_rate_sigma = 0.002;   // rad/s
+  // Optional wave filter on the measured body velocities u, v that guidance and the controller
+  // see (sensors.hpp); 0 = off (the default, and the paper's setting).
+  double wave_filter_omega = 0.0;  // rad/s, notch frequency (the sea's peak or encounter freq.)
+  double wave_filter_zeta = 0.1;   // -, notch depth: gain at the notch frequency
 };
 
 struct Waypoint {
