@@ -1,19 +1,42 @@
-// yaw_probe: V2500 with constant thrust in a PM sea (from the north), heading held by a stiff
-// yaw spring or free; prints per-term yaw-moment and sway-force mean/std and writes a CSV.
+// yaw_probe (docs/WAVES.md, section 3): the V2500 at constant thrust in a PM sea from the north,
+// heading held by a stiff yaw spring (2 s period) or free; prints each hull term's yaw moment and
+// sway force (mean, std) over 270 s after a 30 s start, and writes /tmp/wd/probe/series.csv.
+// Diagnosis tool, not built by CMake. Build (from the repository root, after /work/wt/build.sh):
+//   mkdir -p /tmp/wd/probe && c++ -std=gnu++20 -O2 -Iengine/include -Ihydro/include \
+//     -Icontrollers/include -isystem /usr/include/eigen3 \
+//     scenarios/studies/waves_diagnosis/yaw_probe.cpp -o /tmp/wd/probe/yaw_probe \
+//     build/lib/static/libusvsim_engine.a build/lib/static/libusvsim_hydro.a -lyaml-cpp \
+//     -lBulletSoftBody-float64 -lBulletDynamics-float64 -lBulletCollision-float64 \
+//     -lLinearMath-float64 -ldl
+// Run: /tmp/wd/probe/yaw_probe VESSEL.yaml HEADING_DEG HOLD(0|1) THRUST_N HS_M [CUT/omega_p]
+//   e.g. /tmp/wd/probe/yaw_probe assets/vessels/v2500.yaml 45 1 25 2.5 3
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <fstream>
-#include <vector>
 #include <span>
+#include <string>
+#include <vector>
 #include "usvsim/hydro/hull.hpp"
 #include "usvsim/hydro/waves.hpp"
 #include "usvsim/physics_world.hpp"
 #include "usvsim/vessel_asset.hpp"
 using namespace usvsim;
-struct Mean { double s=0,s2=0; long n=0; void add(double v){s+=v;s2+=v*v;++n;} double mean()const{return s/double(n);} double std()const{double m=mean();return std::sqrt(std::max(0.0,s2/double(n)-m*m));}};
+struct Mean {
+  double s = 0, s2 = 0;
+  long n = 0;
+  void add(double v) {
+    s += v;
+    s2 += v * v;
+    ++n;
+  }
+  double mean() const { return s / double(n); }
+  double std() const {
+    double m = mean();
+    return std::sqrt(std::max(0.0, s2 / double(n) - m * m));
+  }
+};
 int main(int argc, char** argv) {
   std::string vessel = argc > 1 ? argv[1] : "/work/wt/hull/assets/vessels/v2500.yaml";
   double heading_deg = argc > 2 ? std::atof(argv[2]) : 90.0;
@@ -21,7 +44,11 @@ int main(int argc, char** argv) {
   double thrust = argc > 4 ? std::atof(argv[4]) : 25.0;
   double hs = argc > 5 ? std::atof(argv[5]) : 2.5;
   const hydro::VesselParams v = load_vessel(vessel);
-  hydro::WaveSpec spec; spec.kind = hydro::SpectrumKind::PiersonMoskowitz; spec.hs = hs; spec.from_deg = 0.0; spec.n_components = 64;
+  hydro::WaveSpec spec;
+  spec.kind = hydro::SpectrumKind::PiersonMoskowitz;
+  spec.hs = hs;
+  spec.from_deg = 0.0;
+  spec.n_components = 64;
   hydro::WaveField full = hydro::WaveField::build(spec, 1);
   // Optional 6th argument: keep only the components below this multiple of omega_p.
   const double cut = argc > 6 ? std::atof(argv[6]) : 0.0;
@@ -31,11 +58,16 @@ int main(int argc, char** argv) {
     const double wp = 2 * M_PI / full.tp_target();
     for (std::size_t i = 0; i < full.size(); ++i)
       if (full.component(i).omega <= cut * wp) keep.push_back(full.component(i));
-    waves = hydro::WaveField::from_components(std::span<const hydro::WaveComponent>(keep.data(), keep.size()));
-    std::printf("kept %zu of %zu components (omega <= %.2f omega_p), Hs %.3f m\n", keep.size(), full.size(), cut, 4 * std::sqrt(waves.m0()));
+    waves = hydro::WaveField::from_components(
+        std::span<const hydro::WaveComponent>(keep.data(), keep.size()));
+    std::printf("kept %zu of %zu components (omega <= %.2f omega_p), Hs %.3f m\n", keep.size(),
+                full.size(), cut, 4 * std::sqrt(waves.m0()));
   }
-  EnvironmentModels env; env.waves = hs > 0 ? &waves : nullptr;
-  InitialPose pose; pose.psi = heading_deg * M_PI / 180.0; pose.u = 1.4;
+  EnvironmentModels env;
+  env.waves = hs > 0 ? &waves : nullptr;
+  InitialPose pose;
+  pose.psi = heading_deg * M_PI / 180.0;
+  pose.u = 1.4;
   const double dt = 0.01;
   PhysicsWorld w(v, env, {}, dt, pose);
   double cmd[3] = {thrust, thrust, 0.0};
@@ -43,7 +75,8 @@ int main(int argc, char** argv) {
   const double i6 = v.inertia_cg_B(2, 2) + v.hydrostatics.added_mass[5];
   const double k_y = i6 * std::pow(2 * M_PI / 2.0, 2), c_y = 2 * 0.7 * std::sqrt(k_y * i6);
   enum { kBuoy, kDrag, kInertia, kCoriolis, kDamping, kLift, kTerms };
-  const char* names[kTerms] = {"buoyancy/FK", "drag", "Morison inertia", "added-mass Coriolis", "damping", "lift"};
+  const char* names[kTerms] = {"buoyancy/FK",         "drag",    "Morison inertia",
+                               "added-mass Coriolis", "damping", "lift"};
   Mean vrcb_y, p_std, vr_y, vr_x, vw_y, vb_y, mz[kTerms], fy[kTerms], spring, yaw, r, vN, sway_acc;
   std::ofstream csv("/tmp/wd/probe/series.csv");
   csv << "t,yaw,r,vy_H,spring";
@@ -59,26 +92,58 @@ int main(int argc, char** argv) {
     w.step();
     if (i < n0) continue;
     const hydro::HullDiagnostics& dg = w.hull_diagnostics();
-    const hydro::Wrench* terms[kTerms] = {&dg.buoyancy_wrench, &dg.drag_wrench, &dg.wave_inertia_wrench, &dg.coriolis_wrench, &dg.damping_wrench, &dg.lift_wrench};
+    const hydro::Wrench* terms[kTerms] = {&dg.buoyancy_wrench,     &dg.drag_wrench,
+                                          &dg.wave_inertia_wrench, &dg.coriolis_wrench,
+                                          &dg.damping_wrench,      &dg.lift_wrench};
     const Eigen::Vector3d v_N = s.q_NB * s.v_NR_B;
     const double ch = std::cos(s.rpy.z()), sh = std::sin(s.rpy.z());
     const double vy_H = -sh * v_N.x() + ch * v_N.y();
-    if (i % 10 == 0) csv << w.time() << "," << s.rpy.z() << "," << s.w_NB_B.z() << "," << vy_H << "," << Mk;
+    if (i % 10 == 0)
+      csv << w.time() << "," << s.rpy.z() << "," << s.w_NB_B.z() << "," << vy_H << "," << Mk;
     for (int j = 0; j < kTerms; ++j) {
       const Eigen::Vector3d M_N = b.q_NB * terms[j]->M_B;
       const Eigen::Vector3d F_B = terms[j]->F_B;
-      mz[j].add(M_N.z()); fy[j].add(F_B.y());
+      mz[j].add(M_N.z());
+      fy[j].add(F_B.y());
       if (i % 10 == 0) csv << "," << M_N.z();
     }
     if (i % 10 == 0) csv << "\n";
-    { const Eigen::Vector3d vb = w.body().v_NC_B; vr_y.add(vb.y()-dg.water_B.y()); { const Eigen::Vector3d rr = v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B; const Eigen::Vector3d wb = w.body().w_NB_B; vrcb_y.add(vb.y()-dg.water_B.y() + wb.cross(rr).y()); p_std.add(wb.x()); } vr_x.add(vb.x()-dg.water_B.x()); vw_y.add(dg.water_B.y()); vb_y.add(vb.y()); }
-    spring.add(Mk); yaw.add(dpsi); r.add(s.w_NB_B.z()); vN.add(vy_H);
+    {
+      const Eigen::Vector3d vb = w.body().v_NC_B;
+      vr_y.add(vb.y() - dg.water_B.y());
+      {
+        const Eigen::Vector3d rr = v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B;
+        const Eigen::Vector3d wb = w.body().w_NB_B;
+        vrcb_y.add(vb.y() - dg.water_B.y() + wb.cross(rr).y());
+        p_std.add(wb.x());
+      }
+      vr_x.add(vb.x() - dg.water_B.x());
+      vw_y.add(dg.water_B.y());
+      vb_y.add(vb.y());
+    }
+    spring.add(Mk);
+    yaw.add(dpsi);
+    r.add(s.w_NB_B.z());
+    vN.add(vy_H);
   }
-  std::printf("mass %.1f kg, added mass A11 %.1f A22 %.1f A33 %.1f kg, A66 %.1f kg m2, Izz %.1f\n", v.mass, v.hydrostatics.added_mass[0], v.hydrostatics.added_mass[1], v.hydrostatics.added_mass[2], v.hydrostatics.added_mass[5], v.inertia_cg_B(2,2));
-  std::printf("heading %.0f hold %d thrust %.0f Hs %.2f: yaw err std %.2f deg, r std %.2f deg/s, sway vel (H) std %.3f m/s, spring Mz mean %.2f std %.2f N m\n",
-              heading_deg, hold, thrust, hs, yaw.std() * 180 / M_PI, r.std() * 180 / M_PI, vN.std(), spring.mean(), spring.std());
-  std::printf("  B frame: hull v std %.3f, water v std %.3f, relative v_r std %.3f mean %.3f; u_r mean %.3f std %.3f\n", vb_y.std(), vw_y.std(), vr_y.std(), vr_y.mean(), vr_x.mean(), vr_x.std());
-  std::printf("  v_r at CB std %.3f, roll rate std %.3f rad/s, CB-CG %.3f %.3f %.3f\n", vrcb_y.std(), p_std.std(), (v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B).x(), (v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B).y(), (v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B).z());
+  std::printf("mass %.1f kg, added mass A11 %.1f A22 %.1f A33 %.1f kg, A66 %.1f kg m2, Izz %.1f\n",
+              v.mass, v.hydrostatics.added_mass[0], v.hydrostatics.added_mass[1],
+              v.hydrostatics.added_mass[2], v.hydrostatics.added_mass[5], v.inertia_cg_B(2, 2));
+  std::printf(
+      "heading %.0f hold %d thrust %.0f Hs %.2f: yaw err std %.2f deg, r std %.2f deg/s, sway vel "
+      "(H) std %.3f m/s, spring Mz mean %.2f std %.2f N m\n",
+      heading_deg, hold, thrust, hs, yaw.std() * 180 / M_PI, r.std() * 180 / M_PI, vN.std(),
+      spring.mean(), spring.std());
+  std::printf(
+      "  B frame: hull v std %.3f, water v std %.3f, relative v_r std %.3f mean %.3f; u_r mean "
+      "%.3f std %.3f\n",
+      vb_y.std(), vw_y.std(), vr_y.std(), vr_y.mean(), vr_x.mean(), vr_x.std());
+  std::printf("  v_r at CB std %.3f, roll rate std %.3f rad/s, CB-CG %.3f %.3f %.3f\n",
+              vrcb_y.std(), p_std.std(), (v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B).x(),
+              (v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B).y(),
+              (v.hydrostatics.centre_of_buoyancy_B - v.r_cg_B).z());
   std::printf("  %-22s %9s %9s %9s %9s\n", "term", "Mz mean", "Mz std", "Fy mean", "Fy std");
-  for (int j = 0; j < kTerms; ++j) std::printf("  %-22s %9.3f %9.3f %9.3f %9.3f\n", names[j], mz[j].mean(), mz[j].std(), fy[j].mean(), fy[j].std());
+  for (int j = 0; j < kTerms; ++j)
+    std::printf("  %-22s %9.3f %9.3f %9.3f %9.3f\n", names[j], mz[j].mean(), mz[j].std(),
+                fy[j].mean(), fy[j].std());
 }
