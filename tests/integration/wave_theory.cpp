@@ -115,5 +115,62 @@ TEST_P(BothVessels, HeaveIsStronglyAttenuatedInHullLengthWaves) {
   EXPECT_LT(heave_rao, 0.3);
 }
 
+TEST_P(BothVessels, SwayFollowsTheOrbitalVelocityInLongBeamWaves) {
+  // Beam-on (heading east, regular waves travelling north, lambda = 100 m >= 40 L, ka = 0.02),
+  // heading held by a stiff yaw spring, free in surge, sway and heave, no thrust. A floating
+  // body much smaller than the wavelength is carried by the water: the wave force on it is
+  // (rho V + A22) a_orbital (Froude-Krylov plus added mass on the fluid acceleration: Morison;
+  // Faltinsen 1990 §4.2) and its inertia m + A22 with m = rho V, so its horizontal velocity
+  // equals the orbital velocity (velocity RAO 1; diagnosis in docs/WAVES.md: 0.739 vs
+  // 0.736 m/s std in sea state 4). Compared with the orbital velocity at the hull's position
+  // and the field's kinematics depth: 3 %, for the decay e^{-k d} across the hull's draft
+  // (0.3 % at k = 0.063 1/m) and the drag and hull lift that damp the relative sway (the
+  // start from rest leaves a constant relative velocity that only they remove; the standard
+  // deviation ignores it). The heading is held because beam-on is not the vessel's free
+  // equilibrium; the yaw spring has a 2 s period, well above the 8 s wave period.
+  const hydro::VesselParams& v = vessel(GetParam());
+  double a = 0.0;
+  const hydro::WaveField waves = regular_wave(8.0, 0.02, &a);
+  EnvironmentModels env;
+  env.waves = &waves;
+  InitialPose pose;
+  pose.psi = 0.5 * kPi;
+  const double dt = 0.01;
+  PhysicsWorld w(v, env, {}, dt, pose);
+  const double i6 = v.inertia_cg_B(2, 2) + v.hydrostatics.added_mass[5];
+  const double k_y = i6 * std::pow(2.0 * kPi / 2.0, 2);
+  const double c_y = 2.0 * 0.7 * std::sqrt(k_y * i6);
+  double s_h = 0.0, s_h2 = 0.0, s_w = 0.0, s_w2 = 0.0, s_hw = 0.0;
+  long n = 0;
+  for (int i = 0; i < 30000; ++i) {
+    const ReferenceState r = w.reference();
+    const double dpsi = std::remainder(r.rpy.z() - pose.psi, 2.0 * kPi);
+    w.set_external_force_N(Eigen::Vector3d::Zero(),
+                           Eigen::Vector3d(0.0, 0.0, -k_y * dpsi - c_y * r.w_NB_B.z()));
+    w.step();
+    if (i < 10000) continue;  // 100 s transient
+    const hydro::BodyState b = w.body();
+    const double u_hull = (b.q_NB * b.v_NC_B).x();
+    const double u_water = waves.sample(b.p_NC_N.x(), b.p_NC_N.y(), w.time()).vel_N.x();
+    ASSERT_TRUE(std::isfinite(u_hull));
+    s_h += u_hull;
+    s_h2 += u_hull * u_hull;
+    s_w += u_water;
+    s_w2 += u_water * u_water;
+    s_hw += u_hull * u_water;
+    ++n;
+  }
+  const double dn = static_cast<double>(n);
+  const double var_h = s_h2 / dn - (s_h / dn) * (s_h / dn);
+  const double var_w = s_w2 / dn - (s_w / dn) * (s_w / dn);
+  const double cov = s_hw / dn - (s_h / dn) * (s_w / dn);
+  const double ratio = std::sqrt(var_h / var_w);
+  const double corr = cov / std::sqrt(var_h * var_w);
+  std::cout << v.name << ": beam-on, T 8 s: sway velocity / orbital velocity " << ratio
+            << ", correlation " << corr << "\n";
+  EXPECT_NEAR(ratio, 1.0, 0.03);
+  EXPECT_GT(corr, 0.99);  // in phase: a 8 deg lag would give cos(8 deg) = 0.990
+}
+
 }  // namespace
 }  // namespace usvsim
