@@ -4,6 +4,7 @@
 usage: tools/tune.py CONTROLLER [--evals N] [--lambda-ah L] [--seeds 1,2,3]
                      [--cases scenarios/paper/calm.yaml,scenarios/paper/current.yaml]
                      [--no-delay-comp] [--jobs J] [--duration S] [--out tune-out]
+                     [--max-speed-shortfall M/S] [--max-stern-saturation FRACTION]
                      [--usvsim build/bin/usvsim] [--write FILE]
 
 The procedure (docs/TUNING.md states it in full; every controller gets exactly this):
@@ -28,6 +29,12 @@ The procedure (docs/TUNING.md states it in full; every controller gets exactly t
      mission speed): the task is to follow the path at the mission speed, and without this
      constraint a search with energy in J learns to sail slowly (a first PID tuning ran the
      route 0.22 m/s below its setpoint, taking 700 s instead of 590 s).
+     A run also counts as failed when one of its stern thrusters (telemetry name "stern*")
+     has its command at or beyond a limit for more than --max-stern-saturation of the path
+     time (default 0.10): a tuning that keeps the main thrusters at their stops has no
+     control authority left for a disturbance, and without this constraint the first ADRC
+     tuning sat at a stern limit 42 % of the calm path time (ESO noise amplification in its
+     surge loop; docs/TUNING.md).
   4. Coordinate search in the fixed order of START: for each gain try x*f and x/f
      (f = 2 on the first sweep; f -> sqrt(f) after a sweep without improvement), keep the
      first improvement, until the budget of --evals evaluations (default 80, the same for
@@ -119,6 +126,20 @@ def speed_shortfall(telemetry):
     return total / n if n else float("inf")
 
 
+def stern_saturation(summary, telemetry):
+    """Largest fraction of path time that one stern thruster spends with its command at or
+    beyond a limit (summary.json's saturation_fraction; the thrusters are in telemetry order,
+    and the stern ones are those whose telemetry name starts with "stern")."""
+    with open(telemetry, newline="") as f:
+        head = next(csv.reader(f))
+    names = [h[len("thrust_cmd_"):].split("[")[0] for h in head if h.startswith("thrust_cmd_")]
+    sat = summary.get("saturation_fraction", [])
+    stern = [sat[i] for i, n in enumerate(names) if n.startswith("stern") and i < len(sat)]
+    if not stern:
+        raise SystemExit(f"tune: {telemetry}: no stern thruster in the telemetry")
+    return max(stern)
+
+
 def one_run(args, ctrl, cfg, folder, case, seed):
     os.makedirs(folder, exist_ok=True)
     scen = os.path.join(folder, "scenario.yaml")
@@ -140,9 +161,13 @@ def one_run(args, ctrl, cfg, folder, case, seed):
     if args.duration:  # a shortened smoke run cannot complete the route
         ok = not s.get("failed") and s.get("collisions", 0) == 0
     ah = s.get("motor_Ah", s.get("battery_Ah", float("nan")))
-    if ok and speed_shortfall(os.path.join(folder, "telemetry.csv")) > args.max_speed_shortfall:
+    tel = os.path.join(folder, "telemetry.csv")
+    sat = stern_saturation(s, tel)
+    if ok and speed_shortfall(tel) > args.max_speed_shortfall:
         ok = False
-    return (s["rms_xte_m"], ah, ok), ""
+    if ok and sat > args.max_stern_saturation:
+        ok = False
+    return (s["rms_xte_m"], ah, ok, sat), ""
 
 
 def evaluate(args, pool, ctrl, cfg, n):
@@ -151,7 +176,7 @@ def evaluate(args, pool, ctrl, cfg, n):
         for seed in args.seeds:
             d = os.path.join(args.out, f"eval{n:03d}", f"c{ci}_s{seed}")
             futs.append(pool.submit(one_run, args, ctrl, cfg, d, case, seed))
-    xte, ah, bad, err = [], [], 0, ""
+    xte, ah, sat, bad, err = [], [], [], 0, ""
     for fu in futs:
         r, e = fu.result()
         if r is None:
@@ -160,11 +185,12 @@ def evaluate(args, pool, ctrl, cfg, n):
             continue
         xte.append(r[0])
         ah.append(r[1])
+        sat.append(r[3])
         bad += 0 if r[2] else 1
     if not xte:
-        return 1e9, float("nan"), float("nan"), bad, err
+        return 1e9, float("nan"), float("nan"), bad, float("nan"), err
     mx, ma = sum(xte) / len(xte), sum(ah) / len(ah)
-    return mx + args.lambda_ah * ma + PENALTY * bad, mx, ma, bad, err
+    return mx + args.lambda_ah * ma + PENALTY * bad, mx, ma, bad, max(sat), err
 
 
 def main():
@@ -173,6 +199,8 @@ def main():
     ap.add_argument("--evals", type=int, default=80)
     ap.add_argument("--lambda-ah", type=float, default=0.01, help="m of RMS XTE per motor Ah")
     ap.add_argument("--max-speed-shortfall", type=float, default=0.03, help="m/s")
+    ap.add_argument("--max-stern-saturation", type=float, default=0.10,
+                    help="fraction of path time a stern thruster may spend at a limit")
     ap.add_argument("--start", default="", help="best.yaml of an earlier stage to start from")
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--cases", default="scenarios/paper/calm.yaml,scenarios/paper/current.yaml")
@@ -183,8 +211,8 @@ def main():
     ap.add_argument("--usvsim", default="build/bin/usvsim")
     ap.add_argument("--write", default="", help="also write best.yaml to this path")
     args = ap.parse_args()
-    if args.evals < 1 or args.lambda_ah < 0 or args.jobs < 1:
-        ap.error("--evals and --jobs must be >= 1 and --lambda-ah >= 0")
+    if args.evals < 1 or args.lambda_ah < 0 or args.jobs < 1 or args.max_stern_saturation < 0:
+        ap.error("--evals and --jobs must be >= 1, --lambda-ah and --max-stern-saturation >= 0")
     args.seeds = [int(s) for s in args.seeds.split(",") if s]
     args.cases = [c for c in args.cases.split(",") if c]
     tag = (f"{args.controller}_l{args.lambda_ah:g}" + ("_nodc" if args.no_delay_comp else "")
@@ -200,11 +228,11 @@ def main():
         n = 0
         best = evaluate(args, pool, args.controller, cfg, n)
         if best[0] >= 1e9:
-            print(f"tune: the start point did not run: {best[4]}", file=sys.stderr)
+            print(f"tune: the start point did not run: {best[5]}", file=sys.stderr)
             return 1
-        history.append((n, *best[:4], to_yaml_map(cfg)))
-        print(f"start J={best[0]:.4f} xte={best[1]:.4f} m Ah={best[2]:.3f} failed={best[3]}",
-              flush=True)
+        history.append((n, *best[:5], to_yaml_map(cfg)))
+        print(f"start J={best[0]:.4f} xte={best[1]:.4f} m Ah={best[2]:.3f} failed={best[3]} "
+              f"stern at limit {best[4]:.3f}", flush=True)
         f = 2.0
         while n < args.evals - 1 and f >= 1.02:
             improved = False
@@ -216,24 +244,28 @@ def main():
                     trial[key] = cfg[key] * factor
                     n += 1
                     r = evaluate(args, pool, args.controller, trial, n)
-                    history.append((n, *r[:4], to_yaml_map(trial)))
+                    history.append((n, *r[:5], to_yaml_map(trial)))
                     if r[0] < best[0] - 1e-6:
                         best, cfg, improved = r, trial, True
                         print(f"eval {n}: J={r[0]:.4f} xte={r[1]:.4f} m Ah={r[2]:.3f} "
-                              f"({key} x{factor:.3g})", flush=True)
+                              f"stern at limit {r[4]:.3f} ({key} x{factor:.3g})", flush=True)
                         break
             if not improved:
                 f = math.sqrt(f)
     with open(os.path.join(args.out, "history.csv"), "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["eval", "J", "mean_rms_xte_m", "mean_motor_Ah", "failed_runs", "config"])
+        w.writerow(["eval", "J", "mean_rms_xte_m", "mean_motor_Ah", "failed_runs",
+                    "max_stern_saturation", "config"])
         w.writerows(history)
     argv = " ".join(a for a in sys.argv[1:] if not a.startswith("--write"))
     text = (
         f"# {args.controller} gains from the project's tuning procedure (docs/TUNING.md):\n"
         f"#   /usr/bin/python3 tools/tune.py {argv}\n"
         f"# cases {', '.join(args.cases)}; seeds {args.seeds}; lambda = {args.lambda_ah:g} m/Ah;"
-        f" delay compensation {'off' if args.no_delay_comp else 'on'}; {n + 1} evaluations.\n"
+        f" delay compensation {'off' if args.no_delay_comp else 'on'}; {n + 1} evaluations;\n"
+        f"# a run fails above {args.max_speed_shortfall:g} m/s speed shortfall or"
+        f" {args.max_stern_saturation:g} of path time with a stern thruster at a limit"
+        f" (best: {best[4]:.3f}).\n"
         f"# start J = {history[0][1]:.4f} (xte {history[0][2]:.4f} m, {history[0][3]:.3f} motor Ah)"
         f" -> best J = {best[0]:.4f} (xte {best[1]:.4f} m, {best[2]:.3f} motor Ah),"
         f" {datetime.date.today().isoformat()}.\n"
