@@ -162,7 +162,8 @@ def one_run(args, ctrl, cfg, folder, case, seed):
         ok = not s.get("failed") and s.get("collisions", 0) == 0
     ah = s.get("motor_Ah", s.get("battery_Ah", float("nan")))
     tel = os.path.join(folder, "telemetry.csv")
-    sat = stern_saturation(s, tel)
+    # A run that failed at its start (e.g. a gain the plugin rejects) writes no telemetry.
+    sat = stern_saturation(s, tel) if os.path.exists(tel) else float("nan")
     if ok and speed_shortfall(tel) > args.max_speed_shortfall:
         ok = False
     if ok and sat > args.max_stern_saturation:
@@ -185,12 +186,14 @@ def evaluate(args, pool, ctrl, cfg, n):
             continue
         xte.append(r[0])
         ah.append(r[1])
-        sat.append(r[3])
+        if math.isfinite(r[3]):
+            sat.append(r[3])
         bad += 0 if r[2] else 1
     if not xte:
         return 1e9, float("nan"), float("nan"), bad, float("nan"), err
     mx, ma = sum(xte) / len(xte), sum(ah) / len(ah)
-    return mx + args.lambda_ah * ma + PENALTY * bad, mx, ma, bad, max(sat), err
+    return (mx + args.lambda_ah * ma + PENALTY * bad, mx, ma, bad,
+            max(sat) if sat else float("nan"), err)
 
 
 def main():
