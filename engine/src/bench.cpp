@@ -26,16 +26,6 @@ std::string fmt(double v, int precision = 6) {
   return os.str();
 }
 
-// A text field of a CSV row: quoted (RFC 4180) when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
-  std::string q = "\"";
-  for (const char c : v) {
-    q += c;
-    if (c == '"') q += '"';
-  }
-  return q + '"';
-}
 
 struct Stat {
   double mean = 0.0, min = 0.0, max = 0.0;

@@ -17,26 +17,6 @@ Diagnostic at(const Diagnostic& where, std::string message) {
   return d;
 }
 
-hydro::WaveSpec wave_spec(const ScenarioSpec& spec) {
-  const WavesSpec& w = spec.environment.waves;
-  hydro::WaveSpec ws;
-  if (w.spectrum == "pierson-moskowitz") ws.kind = hydro::SpectrumKind::PiersonMoskowitz;
-  if (w.spectrum == "jonswap") ws.kind = hydro::SpectrumKind::Jonswap;
-  if (w.hs) {
-    ws.hs = *w.hs;
-  } else if (w.sea_state) {
-    ws.hs = hydro::douglas_sea_state_hs(*w.sea_state);
-  }
-  if (w.tp) ws.tp = *w.tp;
-  if (w.wind_speed && !w.hs && !w.sea_state) ws.wind_speed_19_5 = *w.wind_speed;
-  ws.gamma = w.gamma;
-  ws.from_deg = w.from_deg;
-  ws.spreading_s = w.spreading_s;
-  ws.n_components = w.components;
-  ws.g = spec.environment.gravity;
-  return ws;
-}
-
 }  // namespace
 
 std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
@@ -58,7 +38,7 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
 
   // Waves, current, wind.
   try {
-    hydro::WaveSpec ws = wave_spec(spec);
+    hydro::WaveSpec ws = to_wave_spec(spec.environment.waves, spec.environment.gravity);
     ws.depth_ref = std::max(0.0, 0.5 * m->vessel.draft);
     if (ws.kind != hydro::SpectrumKind::None && (ws.hs > 0.0 || ws.wind_speed_19_5 > 0.0)) {
       m->waves = hydro::WaveField::build(ws, hydro::stream_seed(spec.seed, "waves"));

@@ -22,10 +22,11 @@ void read_simulation(MapReader m, SimulationSpec& s) {
   m.finish();
 }
 
-void read_waves(MapReader m, WavesSpec& w) {
+void read_waves(MapReader m, WavesSpec& w, double gravity) {
   w.spectrum = m.choice("spectrum", w.spectrum, {"none", "pierson-moskowitz", "jonswap"});
   if (auto v = m.optional_integer("sea_state", 0, 6)) w.sea_state = static_cast<int>(*v);
-  if (auto v = m.optional_number("hs", Range::closed(0.0, 20.0, "m"))) w.hs = *v;
+  if (auto v = m.optional_number("hs", Range::closed(0.0, hydro::kMaxSignificantWaveHeight, "m")))
+    w.hs = *v;
   if (auto v =
           m.optional_number("tp", Range{.lo = 0.0, .hi = 30.0, .lo_inclusive = false, .unit = "s"}))
     w.tp = *v;
@@ -34,15 +35,29 @@ void read_waves(MapReader m, WavesSpec& w) {
   w.gamma = m.number("gamma", w.gamma, Range::closed(1.0, 7.0, "-"));
   w.from_deg = m.number("from_deg", w.from_deg,
                         Range{.lo = 0.0, .hi = 360.0, .hi_inclusive = false, .unit = "deg"});
-  w.spreading_s =
-      m.number("spreading_s", w.spreading_s, Range::closed(0.0, 100.0, "cos-2s exponent"));
-  w.components = static_cast<int>(m.integer("components", w.components, 1, 4096));
+  w.spreading_s = m.number("spreading_s", w.spreading_s,
+                           Range::closed(0.0, hydro::kMaxSpreadingExponent, "cos-2s exponent"));
+  w.components =
+      static_cast<int>(m.integer("components", w.components, 1, hydro::kMaxWaveComponents));
   if (m.has("gamma") && w.spectrum != "jonswap") {
     m.error("gamma", "only applies to spectrum: jonswap (spectrum is " + w.spectrum + ")");
   }
   if (w.spectrum != "none" && !w.sea_state && !w.hs && !w.wind_speed) {
     m.error("", "spectrum " + w.spectrum +
                     " needs one of sea_state (0..6), hs (m) or wind_speed (m/s)");
+  } else if (!m.file().has_errors()) {
+    // The physical limits of the sea these values make (hydro/waves.hpp: Hs <= 20 m whatever
+    // the form, steepness below 1/7), on the key that sets the offending number (the section
+    // when it came from a base file).
+    if (auto v = hydro::check_sea_limits(to_wave_spec(w, gravity))) {
+      std::string key = v->field == "wind_speed_19_5" ? "wind_speed"
+                        : v->field == "n_components"  ? "components"
+                                                      : v->field;
+      if (key == "hs" && !w.hs && w.sea_state) key = "sea_state";
+      if (key == "tp" && !m.has("tp")) key = m.has("hs") ? "hs" : "";
+      if (!key.empty() && !m.has(key)) key.clear();
+      m.error(key, v->message);
+    }
   }
   m.finish();
 }
@@ -73,7 +88,7 @@ void read_environment(MapReader m, EnvironmentSpec& e) {
                Range{.lo = 0.0, .hi = 1e-4, .lo_inclusive = false, .unit = "m^2/s"});
   e.air_density = m.number("air_density", e.air_density, Range::closed(0.5, 2.0, "kg/m^3"));
   e.gravity = m.number("gravity", e.gravity, Range::closed(9.7, 9.9, "m/s^2"));
-  read_waves(m.map("waves"), e.waves);
+  read_waves(m.map("waves"), e.waves, e.gravity);
   read_current(m.map("current"), e.current);
   read_wind(m.map("wind"), e.wind);
   m.finish();
@@ -382,6 +397,25 @@ void read_file(const std::filesystem::path& path, ScenarioSpec& spec,
 }
 
 }  // namespace
+
+hydro::WaveSpec to_wave_spec(const WavesSpec& w, double g) {
+  hydro::WaveSpec ws;
+  if (w.spectrum == "pierson-moskowitz") ws.kind = hydro::SpectrumKind::PiersonMoskowitz;
+  if (w.spectrum == "jonswap") ws.kind = hydro::SpectrumKind::Jonswap;
+  if (w.hs) {
+    ws.hs = *w.hs;
+  } else if (w.sea_state) {
+    ws.hs = hydro::douglas_sea_state_hs(*w.sea_state);
+  }
+  if (w.tp) ws.tp = *w.tp;
+  if (w.wind_speed && !w.hs && !w.sea_state) ws.wind_speed_19_5 = *w.wind_speed;
+  ws.gamma = w.gamma;
+  ws.from_deg = w.from_deg;
+  ws.spreading_s = w.spreading_s;
+  ws.n_components = w.components;
+  ws.g = g;
+  return ws;
+}
 
 void check_scenario(const ScenarioSpec& spec, std::vector<Diagnostic>& diags) {
   const std::string f = spec.file.string();

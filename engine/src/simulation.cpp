@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -106,6 +108,7 @@ struct Simulation::Impl {
   double completion_time = 0.0;
   double fx = 0.0, fy = 0.0, mz = 0.0;
   std::chrono::steady_clock::time_point wall0;
+  CapsizeMonitor capsize;
 
   Impl(std::shared_ptr<const Model> m, const RunOptions& o)
       : model(std::move(m)),
@@ -113,7 +116,8 @@ struct Simulation::Impl {
         current(model->current),
         wind(model->wind, hydro::stream_seed(model->spec.seed, "gusts")),
         sensors(model->spec.sensors, hydro::stream_seed(model->spec.seed, "sensors")),
-        metrics(model->vessel.thrusters.size()) {
+        metrics(model->vessel.thrusters.size()),
+        capsize(model->vessel.capsize) {
     const ScenarioSpec& spec = model->spec;
     wall0 = std::chrono::steady_clock::now();
     dt = spec.simulation.dt;
@@ -397,6 +401,7 @@ struct Simulation::Impl {
                   std::span<const double>(current_buf.data(), n),
                   model->vessel.electrical.bus_voltage);
       update_snapshot(b);
+      if (auto why = capsize.update(world->time(), b.roll, b.pitch)) fail(*why);
       if (tick % tel_every == 0 || done) write_row(b);
       if (world->time() >= duration - 0.5 * dt) {
         done = true;
@@ -436,6 +441,26 @@ struct Simulation::Impl {
     return r;
   }
 };
+
+std::optional<std::string> CapsizeMonitor::update(double t, double roll, double pitch) {
+  const bool roll_out = std::abs(roll) > limits_.roll_limit;
+  const bool pitch_out = std::abs(pitch) > limits_.pitch_limit;
+  if (!roll_out && !pitch_out) {
+    beyond_since_ = -1.0;
+    return std::nullopt;
+  }
+  if (beyond_since_ < 0.0) beyond_since_ = t;
+  // Half a microsecond of slack: `time` is reached after a whole number of steps whose sum
+  // carries rounding of order 1e-15 s per step.
+  if (t - beyond_since_ < limits_.time - 5e-7) return std::nullopt;
+  const bool by_roll = roll_out;
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "capsized: %s %.1f deg at t = %.2f s (beyond %.0f deg for %.2f s)",
+                by_roll ? "roll" : "pitch", (by_roll ? roll : pitch) * 180.0 / std::numbers::pi, t,
+                (by_roll ? limits_.roll_limit : limits_.pitch_limit) * 180.0 / std::numbers::pi,
+                t - beyond_since_);
+  return std::string(buf);
+}
 
 Simulation::Simulation(std::shared_ptr<const Model> model, const RunOptions& options)
     : impl_(std::make_unique<Impl>(std::move(model), options)) {}

@@ -63,6 +63,16 @@ void TelemetryWriter::write_all(const char* data, size_t n) {
   }
 }
 
+std::string csv_field(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (const char c : v) {
+    q += c;
+    if (c == '"') q += '"';
+  }
+  return q + '"';
+}
+
 void TelemetryWriter::open(const std::filesystem::path& file,
                            const std::vector<std::string>& columns) {
   close();
@@ -79,7 +89,7 @@ void TelemetryWriter::open(const std::filesystem::path& file,
   used_ = 0;
   std::string header;
   for (size_t i = 0; i < n_; ++i) {
-    header += columns[i];
+    header += csv_field(columns[i]);
     header += i + 1 < n_ ? ',' : '\n';
   }
   write_all(header.data(), header.size());

@@ -401,6 +401,21 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
     }
     x.finish();
   }
+
+  // ---- capsize limits (optional; defaults in hydro::CapsizeLimits)
+  {
+    MapReader c = root.map("capsize");
+    v.capsize.roll_limit =
+        c.number("roll_deg", v.capsize.roll_limit * 180.0 / kPi,
+                 Range{.lo = 0.0, .hi = 180.0, .lo_inclusive = false, .unit = "deg"}) *
+        kPi / 180.0;
+    v.capsize.pitch_limit =
+        c.number("pitch_deg", v.capsize.pitch_limit * 180.0 / kPi,
+                 Range{.lo = 0.0, .hi = 90.0, .lo_inclusive = false, .unit = "deg"}) *
+        kPi / 180.0;
+    v.capsize.time = c.number("time", v.capsize.time, Range::closed(0.0, 600.0, "s"));
+    c.finish();
+  }
   root.finish();
 
   // ---- geometry checks that need the whole file

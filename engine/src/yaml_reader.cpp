@@ -277,6 +277,7 @@ std::string MapReader::key_path(const std::string& key) const {
 }
 
 bool MapReader::has(const std::string& key) const {
+  mentioned_.insert(key);
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     if (it->first.IsScalar() && it->first.Scalar() == key) return true;
   }
@@ -403,6 +404,10 @@ std::string MapReader::string(const std::string& key, const std::string& default
     error(key, "expected a non-empty string, got " + node_text(n));
     return default_value;
   }
+  if (auto why = string_value_problem(n.Scalar())) {
+    error(key, "expected a text string, got " + *why);
+    return default_value;
+  }
   return n.Scalar();
 }
 
@@ -489,13 +494,59 @@ void MapReader::finish() {
     }
     const std::string& k = it->first.Scalar();
     if (consumed_.count(k) == 0) {
+      std::set<std::string> allowed = consumed_;
+      allowed.insert(mentioned_.begin(), mentioned_.end());
       std::string known;
-      for (const auto& c : consumed_) known += (known.empty() ? "" : ", ") + c;
+      for (const auto& c : allowed) known += (known.empty() ? "" : ", ") + c;
       file_->error(it->first.Mark(),
                    "unknown key '" + key_path(k) + "'" +
                        (known.empty() ? "" : " (expected one of: " + known + ")"));
     }
   }
+}
+
+std::optional<std::string> string_value_problem(std::string_view s) {
+  char buf[64];
+  for (size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+        std::snprintf(buf, sizeof(buf), "control character 0x%02x at byte %zu", c, i);
+        return std::string(buf);
+      }
+      ++i;
+      continue;
+    }
+    // UTF-8 (RFC 3629): lead byte, continuation bytes 10xxxxxx, no overlong forms, no
+    // surrogates (U+D800..U+DFFF), nothing above U+10FFFF.
+    size_t len = 0;
+    uint32_t cp = 0;
+    if (c >= 0xc2 && c <= 0xdf) {
+      len = 2;
+      cp = c & 0x1fu;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      len = 3;
+      cp = c & 0x0fu;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      len = 4;
+      cp = c & 0x07u;
+    }
+    bool ok = len > 0 && i + len <= s.size();
+    for (size_t k = 1; ok && k < len; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + k]);
+      if ((cc & 0xc0u) != 0x80u) ok = false;
+      cp = (cp << 6) | (cc & 0x3fu);
+    }
+    if (ok && ((len == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff))) ||
+               (len == 4 && (cp < 0x10000 || cp > 0x10ffff))))
+      ok = false;
+    if (!ok) {
+      std::snprintf(buf, sizeof(buf), "invalid UTF-8 (byte 0x%02x at byte %zu)", c, i);
+      return std::string(buf);
+    }
+    i += len;
+  }
+  return std::nullopt;
 }
 
 std::optional<double> scalar_number(YamlFile& file, const YAML::Node& node, const std::string& what,

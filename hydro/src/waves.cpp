@@ -28,8 +28,6 @@ constexpr double kPmPeakFactor = 0.40;
 // Discretisation (see WaveField::build in the header).
 constexpr double kEnergyCutLow = 1e-5;   // fraction of m0 left out below w_lo
 constexpr double kEnergyCutHigh = 3e-3;  // fraction of m0 left out above w_hi
-constexpr double kMaxSpreading = 1000.0;
-constexpr int kMaxComponents = 10000;
 
 // Evaluation kernel layout.
 constexpr size_t kLanes = 4;   // SoA arrays padded to a multiple of this (partial-sum lanes)
@@ -368,12 +366,12 @@ void validate(const WaveSpec& spec) {
   if (spec.from_deg < 0.0 || spec.from_deg >= 360.0) {
     bad("WaveSpec.from_deg", spec.from_deg, "direction must be in [0, 360) degrees");
   }
-  if (spec.spreading_s < 0.0 || spec.spreading_s > kMaxSpreading) {
+  if (spec.spreading_s < 0.0) {
     bad("WaveSpec.spreading_s", spec.spreading_s,
-        "cos-2s spreading exponent must be in [0, 1000] (0 = long-crested)");
+        "cos-2s spreading exponent must be >= 0 (0 = long-crested)");
   }
-  if (spec.n_components < 1 || spec.n_components > kMaxComponents) {
-    bad("WaveSpec.n_components", spec.n_components, "number of components must be in [1, 10000]");
+  if (spec.n_components < 1) {
+    bad("WaveSpec.n_components", spec.n_components, "number of components must be >= 1");
   }
   if (spec.depth_ref < 0.0) {
     bad("WaveSpec.depth_ref", spec.depth_ref, "kinematics depth must be >= 0 m (below surface)");
@@ -389,6 +387,61 @@ void validate(const WaveSpec& spec) {
           "must be 0 with the Pierson–Moskowitz wind form (U19.5 fixes the peak)");
     }
   }
+  if (auto v = check_sea_limits(spec)) {
+    throw std::invalid_argument("WaveSpec." + v->field + ": " + v->message);
+  }
+}
+
+std::optional<SeaLimitViolation> check_sea_limits(const WaveSpec& spec) {
+  auto num = [](double v) {
+    std::ostringstream os;
+    os.precision(4);
+    os << v;
+    return os.str();
+  };
+  if (spec.spreading_s > kMaxSpreadingExponent) {
+    return SeaLimitViolation{"spreading_s", "cos-2s spreading exponent " + num(spec.spreading_s) +
+                                                " is above " + num(kMaxSpreadingExponent)};
+  }
+  if (spec.n_components > kMaxWaveComponents) {
+    return SeaLimitViolation{"n_components", std::to_string(spec.n_components) +
+                                                 " wave components is more than " +
+                                                 std::to_string(kMaxWaveComponents)};
+  }
+  if (spec.kind == SpectrumKind::None || !(spec.g > 0.0)) return std::nullopt;
+  // The same Hs and peak as resolve() (without validating again).
+  double hs = 0.0, omega_peak = 0.0;
+  const char* hs_field = "hs";
+  if (spec.hs > 0.0) {
+    hs = spec.hs;
+    omega_peak = spec.tp > 0.0 ? kTwoPi / spec.tp : kPmPeakFactor * std::sqrt(spec.g / spec.hs);
+  } else if (spec.wind_speed_19_5 > 0.0) {
+    const double u = spec.wind_speed_19_5;
+    hs = 2.0 * std::sqrt(kPmAlpha / kPmBeta) * u * u / spec.g;
+    omega_peak = std::pow(0.8 * kPmBeta, 0.25) * spec.g / u;
+    hs_field = "wind_speed_19_5";
+  } else {
+    return std::nullopt;  // calm
+  }
+  if (!(hs <= kMaxSignificantWaveHeight)) {
+    std::string why = "significant wave height " + num(hs) + " m";
+    if (std::string(hs_field) != "hs") {
+      why += " from the Pierson–Moskowitz wind form at " + num(spec.wind_speed_19_5) + " m/s";
+    }
+    return SeaLimitViolation{hs_field, why + " is above the limit " +
+                                           num(kMaxSignificantWaveHeight) + " m"};
+  }
+  const double tp = kTwoPi / omega_peak;
+  const double lambda_p = spec.g * tp * tp / kTwoPi;  // deep water
+  const double steepness = hs / lambda_p;
+  if (!(steepness < kMaxWaveSteepness)) {
+    return SeaLimitViolation{
+        spec.tp > 0.0 ? "tp" : hs_field,
+        "steepness Hs / lambda_p = " + num(hs) + " m / " + num(lambda_p) + " m = " +
+            num(steepness) + " (Tp " + num(tp) + " s, deep-water lambda_p = g Tp^2 / 2 pi) is " +
+            "not below the breaking limit 1/7: the waves would break"};
+  }
+  return std::nullopt;
 }
 
 ResolvedSea resolve(const WaveSpec& spec) {

@@ -605,6 +605,10 @@ TEST(Waves, CalmSeaIsAnEmptyField) {
   EXPECT_EQ(g[3], 0.0f);
 }
 
+std::string build_error_text(const WaveSpec& s) {
+  return error_of([&] { WaveField::build(s, 1); });
+}
+
 TEST(Waves, BadInputNamesTheField) {
   auto build_error = [](const WaveSpec& s) { return error_of([&] { WaveField::build(s, 1); }); };
   WaveSpec s = pm(-1.0);
@@ -645,6 +649,49 @@ TEST(Waves, BadInputNamesTheField) {
   const WaveComponent cs[] = {c};
   EXPECT_NE(error_of([&] { WaveField::from_components(cs); }).find("WaveComponent.omega"),
             std::string::npos);
+}
+
+TEST(Waves, PhysicalLimitsWhateverTheInputForm) {
+  // Hs above 20 m: given directly, or from the wind form (U19.5 = 40 m/s gives Hs = 0.21 U^2 / g
+  // = 34 m).
+  WaveSpec s = pm(20.0);
+  EXPECT_FALSE(check_sea_limits(s));
+  s = pm(20.5);
+  ASSERT_TRUE(check_sea_limits(s));
+  EXPECT_EQ(check_sea_limits(s)->field, "hs");
+  EXPECT_NE(build_error_text(s).find("WaveSpec.hs"), std::string::npos);
+  s = pm(0.0);
+  s.wind_speed_19_5 = 40.0;
+  ASSERT_TRUE(check_sea_limits(s));
+  EXPECT_EQ(check_sea_limits(s)->field, "wind_speed_19_5");
+  EXPECT_NE(check_sea_limits(s)->message.find("34"), std::string::npos);
+  s.wind_speed_19_5 = 30.0;  // Hs = 19.2 m: inside
+  EXPECT_FALSE(check_sea_limits(s));
+  // Steepness: Hs 6 m at Tp 1 s (lambda_p = 1.56 m) breaks; the limit Hs / lambda_p = 1/7 at
+  // Hs 2.5 m sits at Tp = sqrt(7 * 2.5 * 2 pi / g) = 3.349 s.
+  s = pm(6.0);
+  s.tp = 1.0;
+  ASSERT_TRUE(check_sea_limits(s));
+  EXPECT_EQ(check_sea_limits(s)->field, "tp");
+  EXPECT_THROW(WaveField::build(s, 1), std::invalid_argument);
+  const double tp_limit = std::sqrt(7.0 * 2.5 * 2.0 * kPi / kG);
+  s = pm(2.5);
+  s.tp = tp_limit * 0.999;
+  EXPECT_TRUE(check_sea_limits(s));
+  s.tp = tp_limit * 1.001;
+  EXPECT_FALSE(check_sea_limits(s));
+  // The PM rule for Tp and the wind form sit at Hs / lambda_p = 0.16 / (2 pi) = 0.025.
+  for (double hs : {0.1, 6.0, 20.0}) EXPECT_FALSE(check_sea_limits(pm(hs)));
+  // Spreading and components: one limit, the loader's too.
+  s = pm(2.5);
+  s.spreading_s = kMaxSpreadingExponent;
+  EXPECT_FALSE(check_sea_limits(s));
+  s.spreading_s = kMaxSpreadingExponent + 1.0;
+  EXPECT_EQ(check_sea_limits(s)->field, "spreading_s");
+  s = pm(2.5);
+  s.n_components = kMaxWaveComponents + 1;
+  EXPECT_EQ(check_sea_limits(s)->field, "n_components");
+  EXPECT_NE(build_error_text(s).find("WaveSpec.n_components"), std::string::npos);
 }
 
 }  // namespace

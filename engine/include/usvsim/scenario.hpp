@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "usvsim/guidance.hpp"
+#include "usvsim/hydro/waves.hpp"
 #include "usvsim/yaml_reader.hpp"
 
 namespace usvsim {
@@ -37,9 +38,13 @@ struct WavesSpec {
   std::optional<double> wind_speed;  // m/s at 19.5 m, Pierson-Moskowitz wind form
   double gamma = 3.3;                // JONSWAP peak enhancement, >= 1
   double from_deg = 0.0;             // deg, direction the waves come from, [0, 360)
-  double spreading_s = 0.0;          // cos-2s spreading exponent; 0 = long-crested
-  int components = 64;               // number of wave components, [1, 4096]
+  double spreading_s = 0.0;          // cos-2s exponent, [0, 100] (hydro::kMaxSpreadingExponent)
+  int components = 64;               // number of wave components, [1, hydro::kMaxWaveComponents]
 };
+
+// The hydro wave spec a `waves` section stands for (Hs from hs, else the sea state; the wind
+// form when only wind_speed is given), at gravity `g`.
+hydro::WaveSpec to_wave_spec(const WavesSpec& w, double g);
 
 struct CurrentSpecY {
   double speed = 0.0;               // m/s

@@ -94,6 +94,20 @@ class Simulation {
   std::unique_ptr<Impl> impl_;
 };
 
+// Capsize detection (the vessel asset's `capsize` limits): update() after every physics step
+// with the body's roll and pitch; it returns the failure reason once |roll| or |pitch| has been
+// beyond its limit for longer than the limit's time ("capsized: roll 172.3 deg at t = 14.20 s
+// (beyond 60 deg for 2.00 s)"), nullopt otherwise. No allocation until it fires.
+class CapsizeMonitor {
+ public:
+  explicit CapsizeMonitor(const hydro::CapsizeLimits& limits) : limits_(limits) {}
+  std::optional<std::string> update(double t, double roll, double pitch);
+
+ private:
+  hydro::CapsizeLimits limits_;
+  double beyond_since_ = -1.0;  // s; < 0 while within the limits
+};
+
 // Convenience: run to the end.
 RunResult run(std::shared_ptr<const Model> model, const RunOptions& options);
 

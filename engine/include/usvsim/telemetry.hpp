@@ -17,6 +17,11 @@ namespace usvsim {
 // close; throws std::runtime_error naming the file and errno on failure.
 void write_file_checked(const std::filesystem::path& file, const std::string& text);
 
+// A text field of a CSV row (RFC 4180): quoted, with quotes doubled, when it holds a comma, a
+// quote or a line break; as it is otherwise. Used for every name written to a CSV file (case,
+// controller and diagnostic names, telemetry column headers).
+std::string csv_field(const std::string& v);
+
 class TelemetryWriter {
  public:
   TelemetryWriter() = default;
@@ -24,7 +29,8 @@ class TelemetryWriter {
   TelemetryWriter& operator=(const TelemetryWriter&) = delete;
   ~TelemetryWriter();
 
-  // Opens the file and writes the header ("name[unit]" columns). Throws on I/O failure.
+  // Opens the file and writes the header ("name[unit]" columns, each through csv_field).
+  // Throws on I/O failure.
   void open(const std::filesystem::path& file, const std::vector<std::string>& columns);
   [[nodiscard]] bool is_open() const { return fd_ >= 0; }
   [[nodiscard]] size_t columns() const { return n_; }

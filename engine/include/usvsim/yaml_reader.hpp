@@ -136,7 +136,15 @@ class MapReader {
   std::string path_;
   bool valid_ = true;
   std::set<std::string> consumed_;
+  // Keys asked about with has() (sections read only when present): allowed keys too, named in
+  // the "expected one of" list of an unknown-key error.
+  mutable std::set<std::string> mentioned_;
 };
+
+// Why `s` cannot be a string value (file names, CSV fields, telemetry headers are made from
+// them): a NUL or another control character (tab and line breaks allowed), or bytes that are not
+// valid UTF-8; nullopt when it is fine.
+std::optional<std::string> string_value_problem(std::string_view s);
 
 // Helper for numeric scalars outside maps (list entries).
 std::optional<double> scalar_number(YamlFile& file, const YAML::Node& node, const std::string& what,

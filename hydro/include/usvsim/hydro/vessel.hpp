@@ -190,6 +190,18 @@ struct HydrostaticSummary {
   double t_heave = 0.0, t_roll = 0.0, t_pitch = 0.0;  // s, undamped natural periods
 };
 
+// When a run counts as capsized (the simulation ends it as failed): |roll| above roll_limit or
+// |pitch| above pitch_limit (ZYX Euler angles of the body) for longer than `time`. Defaults:
+// 60 deg and 45 deg, conservative bounds below the angle of vanishing stability of small
+// monohull and catamaran USVs, and 2 s, longer than a roll or pitch period of such craft (the
+// Otter's are 0.92 s), so that one wave-induced excursion does not count but a boat lying on
+// its side or upside down does.
+struct CapsizeLimits {
+  double roll_limit = 60.0 * 3.14159265358979323846 / 180.0;   // rad, (0, pi]
+  double pitch_limit = 45.0 * 3.14159265358979323846 / 180.0;  // rad, (0, pi/2]
+  double time = 2.0;                                           // s, >= 0
+};
+
 struct VesselParams {
   std::string name;
   std::string description;
@@ -208,6 +220,7 @@ struct VesselParams {
   WindageParams windage;
   ManeuveringParams maneuvering;
   MixerGeometry mixer;
+  CapsizeLimits capsize;
   HydrostaticSummary hydrostatics;  // derived (filled by the loader)
 };
 

@@ -21,12 +21,30 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace usvsim::hydro {
 
 enum class SpectrumKind { None, PiersonMoskowitz, Jonswap };
+
+// Limits of a sea this model accepts, defined once here: validate() enforces them and the
+// scenario loader (engine/src/scenario.cpp) reads its keys against the same numbers.
+//   Hs <= 20 m whatever the input form (hs, a Douglas sea state, the Pierson–Moskowitz wind
+//   form): above the largest seas measured (about 19 m, WMO 2016's record buoy Hs of 19.0 m),
+//   and far outside what a small USV model means.
+//   Hs / lambda_p < 1/7 with the deep-water peak wavelength lambda_p = g Tp^2 / (2 pi): the
+//   Stokes/Michell limiting steepness H/lambda = 1/7 of a regular wave (Michell 1893: 0.142);
+//   a sea with Hs at that steepness would break everywhere, far outside linear (Airy) theory.
+//   Spreading exponent and component count: the discretisation's working range (s = 100 is
+//   already a spread of about 8 deg; 4096 components cost 64 times the default's step time).
+inline constexpr double kMaxSignificantWaveHeight = 20.0;  // m
+inline constexpr double kMaxWaveSteepness = 1.0 / 7.0;     // Hs / lambda_p, exclusive
+inline constexpr double kMaxSpreadingExponent = 100.0;     // cos-2s exponent s
+inline constexpr int kMaxWaveComponents = 4096;
+
 
 struct WaveSpec {
   SpectrumKind kind = SpectrumKind::None;
@@ -40,8 +58,8 @@ struct WaveSpec {
   double wind_speed_19_5 = 0.0;  // m/s, wind 19.5 m above the sea; PM wind form when hs == 0
   double gamma = 3.3;            // JONSWAP peak enhancement, 1 <= gamma <= 7
   double from_deg = 0.0;         // deg clockwise from north, [0, 360): mean direction FROM
-  double spreading_s = 0.0;      // cos-2s spreading exponent, [0, 1000]; 0 = long-crested
-  int n_components = 64;         // number of Airy components, [1, 10000]
+  double spreading_s = 0.0;      // cos-2s spreading exponent, [0, kMaxSpreadingExponent]
+  int n_components = 64;         // number of Airy components, [1, kMaxWaveComponents]
   double depth_ref = 0.1;        // m (>= 0) below the mean surface where kinematics are given
   double g = 9.80665;            // m/s^2, > 0
 };
@@ -53,6 +71,16 @@ double douglas_sea_state_hs(int sea_state);
 // Throws std::invalid_argument naming the offending field ("WaveSpec.hs = -1: ...") when the
 // spec is not usable. Called by spectrum_density and WaveField::build.
 void validate(const WaveSpec& spec);
+
+// A limit a WaveSpec breaks: which field (`hs`, `tp`, `wind_speed_19_5`, `spreading_s`,
+// `n_components`) and why, with the numbers.
+struct SeaLimitViolation {
+  std::string field;
+  std::string message;
+};
+// The physical limits above (Hs after resolving the input form, steepness, spreading,
+// components) for a spec whose fields are otherwise valid; nullopt when it is within them.
+std::optional<SeaLimitViolation> check_sea_limits(const WaveSpec& spec);
 
 // The sea state a spec resolves to: which form is used and its Hs and peak frequency.
 struct ResolvedSea {
