@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "usvsim/hydro/waves.hpp"
 #include "usvsim/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -307,6 +308,116 @@ TEST_F(ScenarioLoader, SuiteLoadsAndRejectsDuplicates) {
   } catch (const usvsim::ConfigError& e) {
     EXPECT_THAT(e.diagnostics().front().str(), HasSubstr("suite2.yaml:4:"));
     EXPECT_THAT(e.diagnostics().front().message, HasSubstr("duplicate case name"));
+  }
+}
+
+// Wave limits (hydro/waves.hpp, one definition for the loader and the wave model): Hs <= 20 m
+// whatever the input form, steepness Hs / lambda_p below 1/7, spreading and components.
+TEST_F(ScenarioLoader, WindSpeedGivingHsAboveTwentyMetres) {
+  // U19.5 = 40 m/s: Hs = 0.21 U^2 / g = 34 m (the case, accepted before).
+  expect_error(
+      valid("environment:\n  waves:\n    spectrum: pierson-moskowitz\n    wind_speed: 40\n"), 10,
+      "environment.waves.wind_speed", "above the limit 20 m");
+  // 30 m/s gives 19.2 m: accepted.
+  EXPECT_NO_THROW((void)usvsim::load_scenario(write(
+      "ok.yaml",
+      valid("environment:\n  waves:\n    spectrum: pierson-moskowitz\n    wind_speed: 30\n"))));
+}
+TEST_F(ScenarioLoader, HsAboveTwentyMetres) {
+  expect_error(valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 21\n"), 10,
+               "environment.waves.hs", "[0, 20]");
+}
+TEST_F(ScenarioLoader, BreakingSteepness) {
+  // Hs 6 m at Tp 1 s: lambda_p = g / (2 pi) = 1.56 m, Hs / lambda_p = 3.8 (the case).
+  expect_error(valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 6\n    tp: 1\n"), 11,
+               "environment.waves.tp", "breaking limit 1/7");
+  // A sea state with a short Tp: the error is on tp too.
+  expect_error(valid("environment:\n  waves:\n    spectrum: pierson-moskowitz\n    sea_state: 6\n"
+                     "    tp: 2\n"),
+               11, "environment.waves.tp", "steepness");
+  // Hs 1 m at Tp 3 s: lambda_p = 14.05 m, 0.071: accepted.
+  EXPECT_NO_THROW((void)usvsim::load_scenario(write(
+      "ok.yaml", valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 1\n    tp: 3\n"))));
+}
+TEST_F(ScenarioLoader, SteepnessFromABaseNamesTheOverridingKey) {
+  write("wbase.yaml", valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 4\n"));
+  expect_error("base: wbase.yaml\nenvironment:\n  waves:\n    tp: 1.5\n", 4,
+               "environment.waves.tp", "breaking limit");
+}
+TEST_F(ScenarioLoader, SpreadingAndComponentsHaveOneLimit) {
+  auto waves = [](const std::string& extra) {
+    return valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 1\n" + extra);
+  };
+  EXPECT_NO_THROW((void)usvsim::load_scenario(write("ok.yaml", waves("    spreading_s: 100\n"))));
+  expect_error(waves("    spreading_s: 101\n"), 11, "environment.waves.spreading_s", "[0, 100]");
+  EXPECT_NO_THROW((void)usvsim::load_scenario(write("ok2.yaml", waves("    components: 4096\n"))));
+  expect_error(waves("    components: 4097\n"), 11, "environment.waves.components", "4096");
+  EXPECT_EQ(usvsim::hydro::kMaxSpreadingExponent, 100.0);
+  EXPECT_EQ(usvsim::hydro::kMaxWaveComponents, 4096);
+}
+
+// Names become folder names, CSV fields and telemetry headers: valid UTF-8, no NUL or other
+// control character (given as YAML escapes, which the file's own pre-scan cannot see).
+TEST_F(ScenarioLoader, NameWithInvalidUtf8OrNulIsRefused) {
+  auto with_name = [](const std::string& name_line) {
+    std::string v = valid();
+    v.replace(0, v.find('\n'), name_line);
+    return v;
+  };
+  expect_error(with_name("name: \"a\\0b\""), 1, "name", "control character 0x00");
+  expect_error(with_name("name: \"a\\x01\""), 1, "name", "control character 0x01");
+  expect_error(with_name("name: ab\xff"), 1, "name", "invalid UTF-8");
+  expect_error(with_name("name: a\xc3("), 1, "name", "invalid UTF-8");       // bad continuation
+  expect_error(with_name("name: \xc0\xaf"), 1, "name", "invalid UTF-8");      // overlong '/'
+  expect_error(with_name("name: \xed\xa0\x80"), 1, "name", "invalid UTF-8");  // a surrogate
+  const auto d = first_error(with_name("name: \"x\\0\""));
+  EXPECT_EQ(d.line, 1);
+  EXPECT_EQ(d.col, 7);  // the value's position
+  // Valid UTF-8 (2, 3 and 4 bytes) and a comma or quote are fine (CSV fields are escaped).
+  const auto spec = usvsim::load_scenario(
+      write("utf8.yaml", with_name("name: \"K\xc3\xb8" "benhavn \xe2\x80\x94 \xf0\x9f\x9a\xa2, \\\"q\\\"\"")));
+  EXPECT_EQ(spec.name, "K\xc3\xb8" "benhavn \xe2\x80\x94 \xf0\x9f\x9a\xa2, \"q\"");
+  // Suite case names too.
+  write("c1.yaml", valid());
+  write("ctrl.yaml", "controller: {plugin: adrc}\n");
+  const auto suite = write("suite.yaml",
+                           "name: s\ncases:\n  - {name: \"a\\0b\", scenario: c1.yaml}\n"
+                           "controllers:\n  - {name: adrc, file: ctrl.yaml}\n");
+  try {
+    (void)usvsim::load_suite(suite);
+    ADD_FAILURE() << "a NUL in a case name was accepted";
+  } catch (const usvsim::ConfigError& e) {
+    EXPECT_THAT(e.diagnostics().front().str(), HasSubstr("suite.yaml:3:"));
+    EXPECT_THAT(e.diagnostics().front().message, HasSubstr("cases[0].name"));
+  }
+}
+
+// An unknown key's "expected one of" list names every key the section allows, also those the
+// file does not use (sections read only when present).
+TEST_F(ScenarioLoader, UnknownKeyListsEveryAllowedKey) {
+  const auto top = first_error("nmae: x\n" + valid());
+  for (const char* k : {"allocation", "base", "controller", "description", "environment",
+                        "guidance", "initial", "mission", "name", "output", "render", "seed",
+                        "sensors", "simulation", "thrust_program", "vessel"}) {
+    EXPECT_THAT(top.message, HasSubstr(k)) << top.str();
+  }
+  const auto waves = first_error(valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 1\n"
+                                       "    height: 2\n"));
+  for (const char* k : {"components", "from_deg", "gamma", "hs", "sea_state", "spectrum",
+                        "spreading_s", "tp", "wind_speed"}) {
+    EXPECT_THAT(waves.message, HasSubstr(k)) << waves.str();
+  }
+  const auto env = first_error(valid("environment:\n  salinity: 35\n"));
+  for (const char* k : {"air_density", "current", "gravity", "kinematic_viscosity",
+                        "water_density", "waves", "wind"}) {
+    EXPECT_THAT(env.message, HasSubstr(k)) << env.str();
+  }
+  const auto mission = first_error(
+      "name: ok\nvessel: vessel.yaml\nmission:\n  waypoints: [[0, 0], [10, 0]]\n  sped: 1\n"
+      "thrust_program:\n  commands:\n    - {t: 0, thrust: [10, 10, 0]}\n");
+  for (const char* k :
+       {"arrival_tolerance", "map", "route", "speed", "turning_radius", "waypoints"}) {
+    EXPECT_THAT(mission.message, HasSubstr(k)) << mission.str();
   }
 }
 
