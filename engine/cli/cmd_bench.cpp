@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "usvsim/bench.hpp"
 #ifdef USVSIM_HAVE_RENDER
@@ -117,36 +118,23 @@ usvsim::cli::CommandRegistrar reg{
 #endif
       return [a, sub]() -> int {
         // Exit codes: 0 ok, 1 a run failed, 2 bad input, 130 interrupted.
+        using namespace usvsim::cli;
         if (sub->get_option("--repeats")->count() > 0) {
-          if (a->repeats < 1) {
-            std::fprintf(stderr, "bench: --repeats must be an integer >= 1 (got %d)\n", a->repeats);
-            return 2;
-          }
+          if (!check_integer_at_least("bench", "--repeats", a->repeats, 1)) return 2;
           a->opt.repeats = a->repeats;
         }
         if (sub->get_option("--duration")->count() > 0) {
-          if (!std::isfinite(a->duration) || a->duration <= 0.0) {
-            std::fprintf(stderr,
-                         "bench: --duration must be a finite number of seconds > 0 (got %g)\n",
-                         a->duration);
-            return 2;
-          }
+          if (!check_seconds_positive("bench", "--duration", a->duration)) return 2;
           a->opt.duration = a->duration;
         }
-        if (!std::isfinite(a->opt.timeout_s) || a->opt.timeout_s < 0.0) {
-          std::fprintf(stderr,
-                       "bench: --timeout must be a finite number of seconds >= 0 (got %g)\n",
-                       a->opt.timeout_s);
+        if (!check_seconds_non_negative("bench", "--timeout", a->opt.timeout_s) ||
+            !check_integer_at_least("bench", "--jobs", a->opt.jobs, 0) ||
+            !check_not_empty("bench", "--out", a->opt.out_dir.string()))
           return 2;
-        }
-        if (a->opt.jobs < 0) {
-          std::fprintf(stderr, "bench: --jobs must be >= 0 (got %d)\n", a->opt.jobs);
+#ifdef USVSIM_HAVE_RENDER
+        if (a->video && !check_seconds_positive("bench", "--video-duration", a->video_duration))
           return 2;
-        }
-        if (a->opt.out_dir.empty()) {
-          std::fprintf(stderr, "bench: --out must not be empty\n");
-          return 2;
-        }
+#endif
         a->opt.progress = !a->quiet;
         usvsim::SuiteSpec suite;
         try {

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "usvsim/dubins.hpp"
 #include "usvsim/map.hpp"
@@ -378,7 +379,7 @@ int run(const Options& o) {
     if (map) add_map_json(doc, *map, path);
   } catch (const usvsim::ConfigError& e) {
     print_config_error(e);
-    return 1;
+    return 2;  // bad input (README: exit codes)
   } catch (const std::exception& e) {
     std::fprintf(stderr, "usvsim path: error: %s\n", e.what());
     return 1;
@@ -409,14 +410,41 @@ usvsim::cli::CommandRegistrar reg{
       sub->add_option("--radius", o->radius,
                       "turning radius in m, or 'auto' (" + usvsim::auto_turning_radius_rule() + ")")
           ->default_val("auto");
-      sub->add_option("--speed", o->speed, "mission speed in m/s (default: the route's, else 1.4)")
-          ->check(CLI::PositiveNumber);
+      sub->add_option("--speed", o->speed,
+                      "mission speed in m/s (default: the route's, else 1.4)");
       sub->add_option("--from", o->from,
                       "start pose X,Y,PSI_DEG (m north, m east, deg from north)");
       sub->add_option("--to", o->to, "goal pose X,Y,PSI_DEG");
       sub->add_option("--plot", o->plot, "draw the path over the map into this PNG");
       sub->add_option("-o,--output", o->output, "write the JSON here instead of stdout");
-      return [o]() -> int { return run(*o); };
+      return [o, sub]() -> int {
+        using namespace usvsim::cli;
+        auto given = [&](const char* opt) { return sub->get_option(opt)->count() > 0; };
+        // The same checks and messages as run and bench (cli_checks.hpp).
+        if (o->speed && !check_positive("path", "--speed", *o->speed, "m/s")) return 2;
+        if (o->radius != "auto") {
+          const auto r = parse_double(o->radius);
+          if (!r || !(*r > 0.0)) {
+            std::fprintf(stderr,
+                         "path: --radius must be a finite number of m > 0, or auto (got '%s')\n",
+                         o->radius.c_str());
+            return 2;
+          }
+        }
+        for (const auto* pose : {&o->from, &o->to}) {
+          if (pose->empty()) continue;
+          try {
+            (void)parse_pose(*pose, pose == &o->from ? "--from" : "--to");
+          } catch (const std::exception& e) {
+            std::fprintf(stderr, "path: %s\n", e.what());
+            return 2;
+          }
+        }
+        if ((given("--plot") && !check_not_empty("path", "--plot", o->plot)) ||
+            (given("--output") && !check_not_empty("path", "--output", o->output)))
+          return 2;
+        return run(*o);
+      };
     }};
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "usvsim/bench.hpp"
 #include "usvsim/model.hpp"
@@ -56,14 +57,11 @@ usvsim::cli::CommandRegistrar reg{
                       "MP4 file (H.264, yuv420p); default SCENARIO-NAME.mp4 unless --frames");
       sub->add_option("--frames", a->frames, "folder for PNG frames frame_000000.png, ...");
       sub->add_option("--size", a->size, "frame size WxH")->capture_default_str();
-      sub->add_option("--fps", a->fps, "frames per second of simulated time")
-          ->capture_default_str()
-          ->check(CLI::Range(1.0, 240.0));
-      sub->add_option("--start", a->start, "s, simulated time of the first frame")
-          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--fps", a->fps, "frames per second of simulated time, [1, 240]")
+          ->capture_default_str();
+      sub->add_option("--start", a->start, "s, simulated time of the first frame");
       sub->add_option("--duration", a->duration,
-                      "s of simulated time to render (default: until the run ends)")
-          ->check(CLI::PositiveNumber);
+                      "s of simulated time to render (default: until the run ends)");
       sub->add_option("--camera", a->camera,
                       "chase, top or fixed (default: the scenario's render.camera)")
           ->check(CLI::IsMember({"chase", "top", "fixed"}));
@@ -72,15 +70,27 @@ usvsim::cli::CommandRegistrar reg{
           ->check(CLI::IsMember({"osmesa", "egl", "auto"}));
       sub->add_flag("--map-view", a->map_view,
                     "top camera over the whole path and harbour instead of following the vessel");
-      sub->add_option("--top-span", a->top_span, "m, height of the top camera's view")
-          ->check(CLI::PositiveNumber);
+      sub->add_option("--top-span", a->top_span, "m, height of the top camera's view");
       sub->add_option("--msaa", a->msaa,
-                      "multisample anti-aliasing samples (0: off; 4x is ~3x slower)")
-          ->check(CLI::Range(0, 16));
+                      "multisample anti-aliasing samples, [0, 16] (0: off; 4x is ~3x slower)");
       sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)");
       sub->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
-      return [a]() -> int {
+      return [a, sub]() -> int {
         using namespace usvsim;
+        {
+          using namespace usvsim::cli;
+          auto given = [&](const char* opt) { return sub->get_option(opt)->count() > 0; };
+          // The same checks and messages as run and bench (cli_checks.hpp).
+          if (!check_number_in("render", "--fps", a->fps, 1.0, 240.0, "frames per second") ||
+              !check_seconds_non_negative("render", "--start", a->start) ||
+              (given("--duration") && !check_seconds_positive("render", "--duration", a->duration)) ||
+              (given("--top-span") && !check_positive("render", "--top-span", a->top_span, "m")) ||
+              !check_integer_in("render", "--msaa", a->msaa, 0, 16) ||
+              (given("--seed") && !check_seed("render", a->seed)) ||
+              (given("--out") && !check_not_empty("render", "--out", a->out)) ||
+              (given("--frames") && !check_not_empty("render", "--frames", a->frames)))
+            return 2;
+        }
         render::RenderRunOptions ro;
         if (!parse_size(a->size, ro.render.width, ro.render.height)) {
           std::fprintf(stderr, "usvsim render: --size '%s': expected WxH, e.g. 1280x720\n",

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "usvsim/isolation.hpp"
 #include "usvsim/model.hpp"
@@ -36,26 +37,13 @@ usvsim::cli::CommandRegistrar reg{
                       "s of wall-clock time after which the run is stopped and failed (0: none)");
       sub->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
       return [a, sub]() -> int {
-        if (sub->get_option("--seed")->count() > 0 && a->seed < 0) {
-          std::fprintf(stderr, "run: --seed must be an integer >= 0 (got %lld)\n",
-                       static_cast<long long>(a->seed));
-          return 2;
-        }
+        using namespace usvsim::cli;
         const bool has_duration = sub->get_option("--duration")->count() > 0;
-        if (has_duration && (!std::isfinite(a->duration) || a->duration <= 0.0)) {
-          std::fprintf(stderr, "run: --duration must be a finite number of seconds > 0 (got %g)\n",
-                       a->duration);
+        if ((sub->get_option("--seed")->count() > 0 && !check_seed("run", a->seed)) ||
+            (has_duration && !check_seconds_positive("run", "--duration", a->duration)) ||
+            !check_seconds_non_negative("run", "--timeout", a->timeout) ||
+            !check_not_empty("run", "--out", a->out))
           return 2;
-        }
-        if (!std::isfinite(a->timeout) || a->timeout < 0.0) {
-          std::fprintf(stderr, "run: --timeout must be a finite number of seconds >= 0 (got %g)\n",
-                       a->timeout);
-          return 2;
-        }
-        if (a->out.empty()) {
-          std::fprintf(stderr, "run: --out must not be empty\n");
-          return 2;
-        }
         std::shared_ptr<const usvsim::Model> model;
         try {
           auto spec = usvsim::load_scenario(a->scenario);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "usvsim/verify.hpp"
 
@@ -22,6 +23,7 @@ usvsim::cli::CommandRegistrar reg{
           ->required();
       sub->add_option("--out,-o", *out, "output folder")->capture_default_str();
       return [scenario, out]() -> int {
+        if (!usvsim::cli::check_not_empty("verify", "--out", *out)) return 2;
         std::shared_ptr<const usvsim::Model> model;
         try {
           model = usvsim::compile(usvsim::load_scenario(*scenario));

@@ -1,0 +1,68 @@
+// Range checks of CLI values, one set of messages for every command ("run: --duration must be
+// a finite number of seconds > 0 (got inf)"). Each prints its message to stderr and returns
+// false when the value is refused; the command then exits 2 (bad input).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace usvsim::cli {
+
+inline bool check_seconds_positive(const char* cmd, const char* opt, double v) {
+  if (std::isfinite(v) && v > 0.0) return true;
+  std::fprintf(stderr, "%s: %s must be a finite number of seconds > 0 (got %g)\n", cmd, opt, v);
+  return false;
+}
+
+inline bool check_seconds_non_negative(const char* cmd, const char* opt, double v) {
+  if (std::isfinite(v) && v >= 0.0) return true;
+  std::fprintf(stderr, "%s: %s must be a finite number of seconds >= 0 (got %g)\n", cmd, opt, v);
+  return false;
+}
+
+// A positive finite quantity in `unit` ("m", "m/s").
+inline bool check_positive(const char* cmd, const char* opt, double v, const char* unit) {
+  if (std::isfinite(v) && v > 0.0) return true;
+  std::fprintf(stderr, "%s: %s must be a finite number of %s > 0 (got %g)\n", cmd, opt, unit, v);
+  return false;
+}
+
+inline bool check_number_in(const char* cmd, const char* opt, double v, double lo, double hi,
+                            const char* unit) {
+  if (std::isfinite(v) && v >= lo && v <= hi) return true;
+  std::fprintf(stderr, "%s: %s must be a finite number in [%g, %g] (%s) (got %g)\n", cmd, opt, lo,
+               hi, unit, v);
+  return false;
+}
+
+inline bool check_integer_in(const char* cmd, const char* opt, int64_t v, int64_t lo,
+                             int64_t hi) {
+  if (v >= lo && v <= hi) return true;
+  std::fprintf(stderr, "%s: %s must be an integer in [%lld, %lld] (got %lld)\n", cmd, opt,
+               static_cast<long long>(lo), static_cast<long long>(hi), static_cast<long long>(v));
+  return false;
+}
+
+inline bool check_integer_at_least(const char* cmd, const char* opt, int64_t v, int64_t lo) {
+  if (v >= lo) return true;
+  std::fprintf(stderr, "%s: %s must be an integer >= %lld (got %lld)\n", cmd, opt,
+               static_cast<long long>(lo), static_cast<long long>(v));
+  return false;
+}
+
+inline bool check_seed(const char* cmd, int64_t v) {
+  if (v >= 0) return true;
+  std::fprintf(stderr, "%s: --seed must be an integer >= 0 (got %lld)\n", cmd,
+               static_cast<long long>(v));
+  return false;
+}
+
+inline bool check_not_empty(const char* cmd, const char* opt, const std::string& v) {
+  if (!v.empty()) return true;
+  std::fprintf(stderr, "%s: %s must not be empty\n", cmd, opt);
+  return false;
+}
+
+}  // namespace usvsim::cli
