@@ -2,11 +2,17 @@
 #include "usvsim/plugin_host.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/mman.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -221,6 +227,120 @@ fs::path find_plugin(const std::string& name_or_path) {
                     "library's path");
 }
 
+namespace {
+
+// Opens the library in a child process (fork) and reads its descriptor there: a library whose
+// constructor crashes, exits or hangs inside dlopen() fails its own entry, not the listing.
+// The child sends "1\0ABI\0NAME\0DESCRIPTION" or "0\0ERROR" through a pipe.
+void probe_in_child(const fs::path& p, PluginInfo& info) {
+  constexpr int kTimeoutMs = 10000;  // dlopen and a descriptor read take milliseconds
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    info.error = std::string("cannot probe the library: pipe: ") + std::strerror(errno);
+    return;
+  }
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    info.error = std::string("cannot probe the library: fork: ") + std::strerror(errno);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::string msg;
+    try {
+      Library lib;
+      open_library(p, lib);
+      msg = "1";
+      msg += '\0';
+      msg += std::to_string(lib.desc->abi_version);
+      msg += '\0';
+      msg += lib.desc->name != nullptr ? lib.desc->name : "";
+      msg += '\0';
+      msg += lib.desc->description != nullptr ? lib.desc->description : "";
+      // Written before the library is closed (its destructors could crash too).
+      for (size_t off = 0; off < msg.size();) {
+        const ssize_t w = ::write(fds[1], msg.data() + off, msg.size() - off);
+        if (w <= 0) break;
+        off += static_cast<size_t>(w);
+      }
+      ::_exit(0);
+    } catch (const std::exception& e) {
+      msg = "0";
+      msg += '\0';
+      msg += e.what();
+    }
+    for (size_t off = 0; off < msg.size();) {
+      const ssize_t w = ::write(fds[1], msg.data() + off, msg.size() - off);
+      if (w <= 0) break;
+      off += static_cast<size_t>(w);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string msg;
+  bool timed_out = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (;;) {
+    const auto left = kTimeoutMs - std::chrono::duration_cast<std::chrono::milliseconds>(
+                                       std::chrono::steady_clock::now() - t0)
+                                       .count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int pr = ::poll(&pfd, 1, static_cast<int>(left));
+    if (pr < 0 && errno == EINTR) continue;
+    if (pr <= 0) {
+      timed_out = pr == 0;
+      break;
+    }
+    char buf[4096];
+    const ssize_t r = ::read(fds[0], buf, sizeof(buf));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    msg.append(buf, static_cast<size_t>(r));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::vector<std::string> parts;
+  for (size_t a = 0; a <= msg.size();) {
+    size_t b = msg.find('\0', a);
+    if (b == std::string::npos) b = msg.size();
+    parts.push_back(msg.substr(a, b - a));
+    a = b + 1;
+  }
+  if (!msg.empty() && parts[0] == "1" && parts.size() == 4) {
+    info.abi_version = static_cast<uint32_t>(std::strtoul(parts[1].c_str(), nullptr, 10));
+    if (!parts[2].empty()) info.name = parts[2];
+    info.description = parts[3];
+    info.compatible = true;
+  } else if (!msg.empty() && parts[0] == "0" && parts.size() >= 2) {
+    info.error = parts[1];
+  } else if (timed_out) {
+    info.error = "'" + p.string() + "' did not finish loading within " +
+                 std::to_string(kTimeoutMs / 1000) + " s (killed)";
+  } else if (WIFSIGNALED(status)) {
+    const char* abbrev = sigabbrev_np(WTERMSIG(status));
+    info.error = "'" + p.string() + "' crashed while loading: " +
+                 (abbrev != nullptr ? std::string("SIG") + abbrev
+                                    : "signal " + std::to_string(WTERMSIG(status))) +
+                 " in dlopen";
+  } else {
+    info.error = "'" + p.string() + "' ended the process while loading (exit status " +
+                 std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+  }
+}
+
+}  // namespace
+
 std::vector<PluginInfo> list_plugins() {
   std::vector<PluginInfo> found;
   std::vector<std::string> seen_files;
@@ -250,16 +370,7 @@ std::vector<PluginInfo> list_plugins() {
       seen_files.push_back(fname);
       info.name = fname.substr(std::strlen(kPrefix),
                                fname.size() - std::strlen(kPrefix) - std::strlen(kSuffix));
-      try {
-        Library lib;
-        open_library(p, lib);
-        info.name = lib.desc->name != nullptr ? lib.desc->name : info.name;
-        info.description = lib.desc->description != nullptr ? lib.desc->description : "";
-        info.abi_version = lib.desc->abi_version;
-        info.compatible = true;
-      } catch (const PluginError& e) {
-        info.error = e.what();
-      }
+      probe_in_child(p, info);
       found.push_back(std::move(info));
     }
   }

@@ -75,7 +75,9 @@ struct PluginInfo {
 };
 
 // Every `usvsim_controller_*.so` in the search path (steps 2-4), in search order and by
-// file name within a directory. Each is opened to read its descriptor; nothing is created.
+// file name within a directory. Each is opened to read its descriptor in a child process (a
+// fork, so call it while the process has one thread): a library that crashes, exits or hangs
+// in dlopen() (its constructors) is listed with the reason; nothing is created.
 std::vector<PluginInfo> list_plugins();
 
 // One loaded plugin with one controller instance. Owns the library handle and the
