@@ -322,4 +322,28 @@ Clearance min_clearance(const Path& path, const HarbourMap& map, double step) {
   return out;
 }
 
+std::optional<ClearanceViolation> first_clearance_violation(const Path& path,
+                                                            const HarbourMap& map,
+                                                            double clearance, double step) {
+  if (map.quays.empty()) return std::nullopt;
+  if (!(step > 0.0)) step = 0.25;
+  const auto probe = [&](double s, std::size_t seg) -> std::optional<ClearanceViolation> {
+    const Pose2N p = path.pose_at(s);
+    const QuayDistance q = distance_to_nearest_quay({p.x, p.y}, map);
+    if (q.distance >= clearance) return std::nullopt;
+    return ClearanceViolation{s, {p.x, p.y}, q.quay, q.distance, seg};
+  };
+  if (path.empty()) return probe(0.0, 0);
+  const auto& segs = path.segments();
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const Segment& seg = segs[k];
+    const auto n = static_cast<std::size_t>(std::ceil(seg.length / step));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (auto v = probe(seg.s0 + seg.length * static_cast<double>(i) / static_cast<double>(n), k))
+        return v;
+    }
+  }
+  return probe(path.length(), segs.size() - 1);
+}
+
 }  // namespace usvsim

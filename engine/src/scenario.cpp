@@ -110,6 +110,12 @@ void read_mission(MapReader m, MissionSpec& ms) {
   // other can replace it (scenarios/README.md).
   const bool had_route = !ms.route.empty(), had_waypoints = !ms.waypoints.empty();
   bool route_null = false, waypoints_null = false;
+  auto where_of = [&](const YAML::Mark& mk) {
+    return Diagnostic{m.file().path().string(), mk.line + 1, mk.column + 1, ""};
+  };
+  if (m.has("route") && !m.raw("route").IsNull()) ms.route_where = where_of(m.mark_of("route"));
+  if (m.has("waypoints") && !m.raw("waypoints").IsNull())
+    ms.route_where = where_of(m.mark_of("waypoints"));
   if (m.has("route") && m.raw("route").IsNull()) {
     ms.route.clear();
     route_null = true;
@@ -122,6 +128,7 @@ void read_mission(MapReader m, MissionSpec& ms) {
   } else if (m.has("waypoints")) {
     YAML::Node wps = m.raw("waypoints");
     ms.waypoints.clear();
+    ms.waypoint_where.clear();
     if (!wps.IsSequence() || wps.size() < 2) {
       m.error("waypoints", "expected a list of at least 2 waypoints [x_north_m, y_east_m]");
     } else {
@@ -133,7 +140,10 @@ void read_mission(MapReader m, MissionSpec& ms) {
         }
         auto x = scalar_number(m.file(), wps[i][0], what + "[0]", Range::any("m"));
         auto y = scalar_number(m.file(), wps[i][1], what + "[1]", Range::any("m"));
-        if (x && y) ms.waypoints.push_back({*x, *y});
+        if (x && y) {
+          ms.waypoints.push_back({*x, *y});
+          ms.waypoint_where.push_back(where_of(wps[i].Mark()));
+        }
       }
     }
   }
@@ -151,6 +161,15 @@ void read_mission(MapReader m, MissionSpec& ms) {
     }
   }
   ms.arrival_tolerance = m.number("arrival_tolerance", ms.arrival_tolerance, Range::positive("m"));
+  if (m.has("quay_clearance")) {
+    YAML::Node n = m.raw("quay_clearance");
+    if (n.IsScalar() && n.Scalar() == "auto") {
+      ms.quay_clearance.reset();
+    } else if (auto c = scalar_number(m.file(), n, m.key_path("quay_clearance"),
+                                      Range::closed(0.0, 1000.0, "m, or auto"))) {
+      ms.quay_clearance = *c;
+    }
+  }
   if (m.has("route") && m.has("waypoints") && !route_null && !waypoints_null) {
     m.error("waypoints", "give either route (a name in the map) or waypoints, not both");
   } else if (!ms.route.empty() && !ms.waypoints.empty()) {

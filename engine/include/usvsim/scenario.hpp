@@ -90,6 +90,11 @@ struct MissionSpec {
   double speed = 1.4;                        // m/s, mission speed (paper: 1.4 m/s)
   std::optional<double> turning_radius;      // m; nullopt = auto (rule in path.hpp)
   double arrival_tolerance = 2.0;            // m
+  // m: the smallest distance the path (after filleting) may come to any quay polygon of the
+  // map; nullopt = the vessel's length_oa (half a length for the hull, half for tracking).
+  std::optional<double> quay_clearance;
+  Diagnostic route_where;                   // position of the `route` or `waypoints` key
+  std::vector<Diagnostic> waypoint_where;   // position of each waypoint (explicit list)
 };
 
 struct InitialSpec {
