@@ -37,8 +37,7 @@ inline bool check_number_in(const char* cmd, const char* opt, double v, double l
   return false;
 }
 
-inline bool check_integer_in(const char* cmd, const char* opt, int64_t v, int64_t lo,
-                             int64_t hi) {
+inline bool check_integer_in(const char* cmd, const char* opt, int64_t v, int64_t lo, int64_t hi) {
   if (v >= lo && v <= hi) return true;
   std::fprintf(stderr, "%s: %s must be an integer in [%lld, %lld] (got %lld)\n", cmd, opt,
                static_cast<long long>(lo), static_cast<long long>(hi), static_cast<long long>(v));

@@ -410,8 +410,7 @@ usvsim::cli::CommandRegistrar reg{
       sub->add_option("--radius", o->radius,
                       "turning radius in m, or 'auto' (" + usvsim::auto_turning_radius_rule() + ")")
           ->default_val("auto");
-      sub->add_option("--speed", o->speed,
-                      "mission speed in m/s (default: the route's, else 1.4)");
+      sub->add_option("--speed", o->speed, "mission speed in m/s (default: the route's, else 1.4)");
       sub->add_option("--from", o->from,
                       "start pose X,Y,PSI_DEG (m north, m east, deg from north)");
       sub->add_option("--to", o->to, "goal pose X,Y,PSI_DEG");

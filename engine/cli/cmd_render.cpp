@@ -83,7 +83,8 @@ usvsim::cli::CommandRegistrar reg{
           // The same checks and messages as run and bench (cli_checks.hpp).
           if (!check_number_in("render", "--fps", a->fps, 1.0, 240.0, "frames per second") ||
               !check_seconds_non_negative("render", "--start", a->start) ||
-              (given("--duration") && !check_seconds_positive("render", "--duration", a->duration)) ||
+              (given("--duration") &&
+               !check_seconds_positive("render", "--duration", a->duration)) ||
               (given("--top-span") && !check_positive("render", "--top-span", a->top_span, "m")) ||
               !check_integer_in("render", "--msaa", a->msaa, 0, 16) ||
               (given("--seed") && !check_seed("render", a->seed)) ||

@@ -26,7 +26,6 @@ std::string fmt(double v, int precision = 6) {
   return os.str();
 }
 
-
 struct Stat {
   double mean = 0.0, min = 0.0, max = 0.0;
   int n = 0;

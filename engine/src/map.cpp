@@ -322,8 +322,7 @@ Clearance min_clearance(const Path& path, const HarbourMap& map, double step) {
   return out;
 }
 
-std::optional<ClearanceViolation> first_clearance_violation(const Path& path,
-                                                            const HarbourMap& map,
+std::optional<ClearanceViolation> first_clearance_violation(const Path& path, const HarbourMap& map,
                                                             double clearance, double step) {
   if (map.quays.empty()) return std::nullopt;
   if (!(step > 0.0)) step = 0.25;

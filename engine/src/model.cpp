@@ -73,10 +73,9 @@ std::optional<Diagnostic> check_quay_clearance(const MissionSpec& ms, const Harb
       const Vec2N a = waypoints[i], b = waypoints[i + 1];
       const double dx = b.x - a.x, dy = b.y - a.y;
       const double l2 = dx * dx + dy * dy;
-      const double t = l2 > 0.0 ? std::clamp(((v->where.x - a.x) * dx + (v->where.y - a.y) * dy) /
-                                                 l2,
-                                             0.0, 1.0)
-                                : 0.0;
+      const double t =
+          l2 > 0.0 ? std::clamp(((v->where.x - a.x) * dx + (v->where.y - a.y) * dy) / l2, 0.0, 1.0)
+                   : 0.0;
       const double d = std::hypot(a.x + t * dx - v->where.x, a.y + t * dy - v->where.y);
       if (d < best) {
         best = d;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "usvsim/guidance.hpp"
@@ -455,7 +455,8 @@ std::optional<std::string> CapsizeMonitor::update(double t, double roll, double 
   if (t - beyond_since_ < limits_.time - 5e-7) return std::nullopt;
   const bool by_roll = roll_out;
   char buf[160];
-  std::snprintf(buf, sizeof(buf), "capsized: %s %.1f deg at t = %.2f s (beyond %.0f deg for %.2f s)",
+  std::snprintf(buf, sizeof(buf),
+                "capsized: %s %.1f deg at t = %.2f s (beyond %.0f deg for %.2f s)",
                 by_roll ? "roll" : "pitch", (by_roll ? roll : pitch) * 180.0 / std::numbers::pi, t,
                 (by_roll ? limits_.roll_limit : limits_.pitch_limit) * 180.0 / std::numbers::pi,
                 t - beyond_since_);

@@ -428,18 +428,18 @@ std::optional<SeaLimitViolation> check_sea_limits(const WaveSpec& spec) {
     if (std::string(hs_field) != "hs") {
       why += " from the Pierson–Moskowitz wind form at " + num(spec.wind_speed_19_5) + " m/s";
     }
-    return SeaLimitViolation{hs_field, why + " is above the limit " +
-                                           num(kMaxSignificantWaveHeight) + " m"};
+    return SeaLimitViolation{hs_field,
+                             why + " is above the limit " + num(kMaxSignificantWaveHeight) + " m"};
   }
   const double tp = kTwoPi / omega_peak;
   const double lambda_p = spec.g * tp * tp / kTwoPi;  // deep water
   const double steepness = hs / lambda_p;
   if (!(steepness < kMaxWaveSteepness)) {
-    return SeaLimitViolation{
-        spec.tp > 0.0 ? "tp" : hs_field,
-        "steepness Hs / lambda_p = " + num(hs) + " m / " + num(lambda_p) + " m = " +
-            num(steepness) + " (Tp " + num(tp) + " s, deep-water lambda_p = g Tp^2 / 2 pi) is " +
-            "not below the breaking limit 1/7: the waves would break"};
+    return SeaLimitViolation{spec.tp > 0.0 ? "tp" : hs_field,
+                             "steepness Hs / lambda_p = " + num(hs) + " m / " + num(lambda_p) +
+                                 " m = " + num(steepness) + " (Tp " + num(tp) +
+                                 " s, deep-water lambda_p = g Tp^2 / 2 pi) is " +
+                                 "not below the breaking limit 1/7: the waves would break"};
   }
   return std::nullopt;
 }

@@ -120,15 +120,15 @@ TEST(Capsize, BenchRecordsAFailedRowAndEscapesCaseNames) {
   const fs::path sc = listing_scenario(dir, 0.3, "{roll_deg: 45, time: 2}");
   std::ofstream(dir / "suite.yaml")
       << "name: capsize\nrepetitions: 1\nseed: 1\ncases:\n"
-      << "  - {name: 'calm, \"plain\"', scenario: "
-      << (kSrc / "scenarios/paper/calm.yaml").string() << "}\n"
+      << "  - {name: 'calm, \"plain\"', scenario: " << (kSrc / "scenarios/paper/calm.yaml").string()
+      << "}\n"
       << "  - {name: listing, scenario: " << sc.string() << "}\n"
       << "controllers:\n  - {name: adrc, file: "
       << (kSrc / "scenarios/paper/controllers/adrc.yaml").string() << "}\n";
-  const int rc = usvsim("bench " + (dir / "suite.yaml").string() +
-                            " --duration 12 --jobs 2 --no-figures --quiet --out " +
-                            (dir / "out").string(),
-                        dir / "log.txt");
+  const int rc =
+      usvsim("bench " + (dir / "suite.yaml").string() +
+                 " --duration 12 --jobs 2 --no-figures --quiet --out " + (dir / "out").string(),
+             dir / "log.txt");
   EXPECT_EQ(rc, 1) << slurp(dir / "log.txt");  // a run failed
   const std::string results = slurp(dir / "out/results.csv");
   std::istringstream in(results);
@@ -151,8 +151,8 @@ TEST(Capsize, BenchRecordsAFailedRowAndEscapesCaseNames) {
 fs::path waypoint_scenario(const fs::path& dir, const std::string& name,
                            const std::string& waypoints, const std::string& extra = "") {
   const fs::path f = dir / (name + ".yaml");
-  std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string() << "\nname: "
-                   << name << "\nmission:\n  route: ~\n  waypoints:\n"
+  std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()
+                   << "\nname: " << name << "\nmission:\n  route: ~\n  waypoints:\n"
                    << waypoints << extra;
   return f;
 }
@@ -180,7 +180,8 @@ TEST(QuayClearance, LegCrossingAQuayIsReportedWithItsFirstPoint) {
                                        "    - [140, 420]\n");
   EXPECT_EQ(usvsim("validate " + f.string(), dir / "log.txt"), 2);
   const std::string log = slurp(dir / "log.txt");
-  EXPECT_THAT(log, HasSubstr(f.string() + ":8:7: error: mission.waypoints: the path comes within "));
+  EXPECT_THAT(log,
+              HasSubstr(f.string() + ":8:7: error: mission.waypoints: the path comes within "));
   EXPECT_THAT(log, HasSubstr("m of quay north_jetty at (140.00, 392.5"));
   EXPECT_THAT(log, HasSubstr("on the leg from waypoint 2 (140.00, 300.00) to waypoint 3 "
                              "(140.00, 420.00)"));
@@ -279,10 +280,12 @@ TEST(CliRanges, RenderVerifyPathRefuseBadValues) {
   usvsim("--help", dir / "help.txt");
   if (slurp(dir / "help.txt").find("render") != std::string::npos) {
     const std::vector<Case> render = {
-        {"render " + sc + " --duration inf", "render: --duration must be a finite number of "
-                                             "seconds > 0 (got inf)"},
+        {"render " + sc + " --duration inf",
+         "render: --duration must be a finite number of "
+         "seconds > 0 (got inf)"},
         {"render " + sc + " --duration -1", "render: --duration must be a finite number"},
-        {"render " + sc + " --start nan", "render: --start must be a finite number of seconds >= 0"},
+        {"render " + sc + " --start nan",
+         "render: --start must be a finite number of seconds >= 0"},
         {"render " + sc + " --fps 0", "render: --fps must be a finite number in [1, 240]"},
         {"render " + sc + " --msaa 99", "render: --msaa must be an integer in [0, 16]"},
         {"render " + sc + " --top-span inf", "render: --top-span must be a finite number of m > 0"},

@@ -92,7 +92,7 @@ TEST(CsvEscaping, TelemetryHeaderEscapesDiagnosticNames) {
 
 TEST(QuayClearanceGeometry, FirstViolationAlongThePath) {
   usvsim::HarbourMap m;
-  m.quays.push_back({"a", {{0, 10}, {10, 10}, {10, 20}, {0, 20}}});   // y 10..20
+  m.quays.push_back({"a", {{0, 10}, {10, 10}, {10, 20}, {0, 20}}});    // y 10..20
   m.quays.push_back({"b", {{0, -20}, {10, -20}, {10, -5}, {0, -5}}});  // y -20..-5
   // Eastward along x = 5 from y = -30 (inside b from y = -20) to y = 30 (through a).
   usvsim::Path p(usvsim::Pose2N{5, -30, kPi / 2});

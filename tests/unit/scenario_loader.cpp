@@ -341,8 +341,8 @@ TEST_F(ScenarioLoader, BreakingSteepness) {
 }
 TEST_F(ScenarioLoader, SteepnessFromABaseNamesTheOverridingKey) {
   write("wbase.yaml", valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 4\n"));
-  expect_error("base: wbase.yaml\nenvironment:\n  waves:\n    tp: 1.5\n", 4,
-               "environment.waves.tp", "breaking limit");
+  expect_error("base: wbase.yaml\nenvironment:\n  waves:\n    tp: 1.5\n", 4, "environment.waves.tp",
+               "breaking limit");
 }
 TEST_F(ScenarioLoader, SpreadingAndComponentsHaveOneLimit) {
   auto waves = [](const std::string& extra) {
@@ -367,7 +367,7 @@ TEST_F(ScenarioLoader, NameWithInvalidUtf8OrNulIsRefused) {
   expect_error(with_name("name: \"a\\0b\""), 1, "name", "control character 0x00");
   expect_error(with_name("name: \"a\\x01\""), 1, "name", "control character 0x01");
   expect_error(with_name("name: ab\xff"), 1, "name", "invalid UTF-8");
-  expect_error(with_name("name: a\xc3("), 1, "name", "invalid UTF-8");       // bad continuation
+  expect_error(with_name("name: a\xc3("), 1, "name", "invalid UTF-8");        // bad continuation
   expect_error(with_name("name: \xc0\xaf"), 1, "name", "invalid UTF-8");      // overlong '/'
   expect_error(with_name("name: \xed\xa0\x80"), 1, "name", "invalid UTF-8");  // a surrogate
   const auto d = first_error(with_name("name: \"x\\0\""));
@@ -375,8 +375,11 @@ TEST_F(ScenarioLoader, NameWithInvalidUtf8OrNulIsRefused) {
   EXPECT_EQ(d.col, 7);  // the value's position
   // Valid UTF-8 (2, 3 and 4 bytes) and a comma or quote are fine (CSV fields are escaped).
   const auto spec = usvsim::load_scenario(
-      write("utf8.yaml", with_name("name: \"K\xc3\xb8" "benhavn \xe2\x80\x94 \xf0\x9f\x9a\xa2, \\\"q\\\"\"")));
-  EXPECT_EQ(spec.name, "K\xc3\xb8" "benhavn \xe2\x80\x94 \xf0\x9f\x9a\xa2, \"q\"");
+      write("utf8.yaml", with_name("name: \"K\xc3\xb8"
+                                   "benhavn \xe2\x80\x94 \xf0\x9f\x9a\xa2, \\\"q\\\"\"")));
+  EXPECT_EQ(spec.name,
+            "K\xc3\xb8"
+            "benhavn \xe2\x80\x94 \xf0\x9f\x9a\xa2, \"q\"");
   // Suite case names too.
   write("c1.yaml", valid());
   write("ctrl.yaml", "controller: {plugin: adrc}\n");
@@ -401,15 +404,16 @@ TEST_F(ScenarioLoader, UnknownKeyListsEveryAllowedKey) {
                         "sensors", "simulation", "thrust_program", "vessel"}) {
     EXPECT_THAT(top.message, HasSubstr(k)) << top.str();
   }
-  const auto waves = first_error(valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 1\n"
-                                       "    height: 2\n"));
+  const auto waves =
+      first_error(valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 1\n"
+                        "    height: 2\n"));
   for (const char* k : {"components", "from_deg", "gamma", "hs", "sea_state", "spectrum",
                         "spreading_s", "tp", "wind_speed"}) {
     EXPECT_THAT(waves.message, HasSubstr(k)) << waves.str();
   }
   const auto env = first_error(valid("environment:\n  salinity: 35\n"));
-  for (const char* k : {"air_density", "current", "gravity", "kinematic_viscosity",
-                        "water_density", "waves", "wind"}) {
+  for (const char* k : {"air_density", "current", "gravity", "kinematic_viscosity", "water_density",
+                        "waves", "wind"}) {
     EXPECT_THAT(env.message, HasSubstr(k)) << env.str();
   }
   const auto mission = first_error(

@@ -83,13 +83,15 @@ struct Clearance {
 // comes closer than `clearance` to a quay, or lies inside one; nullopt when the whole path keeps
 // the clearance. Same sampling bound as min_clearance.
 struct ClearanceViolation {
-  double s = 0.0;         // m, arc length of the point
-  Vec2N where;            // the point
-  std::size_t quay = 0;   // the quay concerned
-  double distance = 0.0;  // m, to its boundary (negative inside)
+  double s = 0.0;           // m, arc length of the point
+  Vec2N where;              // the point
+  std::size_t quay = 0;     // the quay concerned
+  double distance = 0.0;    // m, to its boundary (negative inside)
   std::size_t segment = 0;  // index into path.segments()
 };
-[[nodiscard]] std::optional<ClearanceViolation> first_clearance_violation(
-    const Path& path, const HarbourMap& map, double clearance, double step = 0.25);
+[[nodiscard]] std::optional<ClearanceViolation> first_clearance_violation(const Path& path,
+                                                                          const HarbourMap& map,
+                                                                          double clearance,
+                                                                          double step = 0.25);
 
 }  // namespace usvsim

@@ -93,8 +93,8 @@ struct MissionSpec {
   // m: the smallest distance the path (after filleting) may come to any quay polygon of the
   // map; nullopt = the vessel's length_oa (half a length for the hull, half for tracking).
   std::optional<double> quay_clearance;
-  Diagnostic route_where;                   // position of the `route` or `waypoints` key
-  std::vector<Diagnostic> waypoint_where;   // position of each waypoint (explicit list)
+  Diagnostic route_where;                  // position of the `route` or `waypoints` key
+  std::vector<Diagnostic> waypoint_where;  // position of each waypoint (explicit list)
 };
 
 struct InitialSpec {

@@ -45,7 +45,6 @@ inline constexpr double kMaxWaveSteepness = 1.0 / 7.0;     // Hs / lambda_p, exc
 inline constexpr double kMaxSpreadingExponent = 100.0;     // cos-2s exponent s
 inline constexpr int kMaxWaveComponents = 4096;
 
-
 struct WaveSpec {
   SpectrumKind kind = SpectrumKind::None;
   // m, significant wave height Hs = 4 sqrt(m0). 0 with wind_speed_19_5 > 0 selects the
