@@ -28,8 +28,7 @@ TEST(OutputPaths, BenchWithHostileNamesWritesOnlyInsideOut) {
   std::ofstream(dir / "suite.yaml")
       << "name: hostile\nrepetitions: 1\nseed: 1\ncases:\n"
       << "  - {name: ../../../escape, scenario: " << (kSrc / "scenarios/paper/calm.yaml").string()
-      << "}\n  - {name: \"nul\\0byte/..\", scenario: "
-      << (kSrc / "scenarios/paper/calm.yaml").string()
+      << "}\n  - {name: \"sl/ash/..\", scenario: " << (kSrc / "scenarios/paper/calm.yaml").string()
       << "}\ncontrollers:\n  - {name: " << (dir / "abs").string()
       << ", file: " << (kSrc / "scenarios/paper/controllers/adrc.yaml").string() << "}\n";
   const int rc = usvsim("bench " + (dir / "suite.yaml").string() +
@@ -46,6 +45,22 @@ TEST(OutputPaths, BenchWithHostileNamesWritesOnlyInsideOut) {
   }
   EXPECT_FALSE(fs::exists(dir / "abs"));
   EXPECT_FALSE(fs::exists(dir / "a/b/escape"));
+  // A NUL in a name (a YAML escape) is refused with its position, before anything is written
+  // (it used to be sanitised; names must be valid UTF-8 text now).
+  std::ofstream(dir / "nul.yaml") << "name: nul\nrepetitions: 1\ncases:\n"
+                                  << "  - {name: \"nul\\0byte/..\", scenario: "
+                                  << (kSrc / "scenarios/paper/calm.yaml").string()
+                                  << "}\ncontrollers:\n  - {name: adrc, file: "
+                                  << (kSrc / "scenarios/paper/controllers/adrc.yaml").string()
+                                  << "}\n";
+  EXPECT_EQ(usvsim("bench " + (dir / "nul.yaml").string() + " --no-figures -q --out " +
+                       (dir / "nul_out").string(),
+                   dir / "nul_log.txt"),
+            2);
+  EXPECT_THAT(slurp(dir / "nul_log.txt"),
+              HasSubstr("nul.yaml:4:12: error: cases[0].name: expected a text string, got control "
+                        "character 0x00"));
+  EXPECT_FALSE(fs::exists(dir / "nul_out"));
   EXPECT_TRUE(fs::exists(out / "results.csv"));
   int runs = 0;
   for (const auto& e : fs::recursive_directory_iterator(out / "runs")) {
