@@ -22,10 +22,11 @@ void read_simulation(MapReader m, SimulationSpec& s) {
   m.finish();
 }
 
-void read_waves(MapReader m, WavesSpec& w) {
+void read_waves(MapReader m, WavesSpec& w, double gravity) {
   w.spectrum = m.choice("spectrum", w.spectrum, {"none", "pierson-moskowitz", "jonswap"});
   if (auto v = m.optional_integer("sea_state", 0, 6)) w.sea_state = static_cast<int>(*v);
-  if (auto v = m.optional_number("hs", Range::closed(0.0, 20.0, "m"))) w.hs = *v;
+  if (auto v = m.optional_number("hs", Range::closed(0.0, hydro::kMaxSignificantWaveHeight, "m")))
+    w.hs = *v;
   if (auto v =
           m.optional_number("tp", Range{.lo = 0.0, .hi = 30.0, .lo_inclusive = false, .unit = "s"}))
     w.tp = *v;
@@ -34,15 +35,29 @@ void read_waves(MapReader m, WavesSpec& w) {
   w.gamma = m.number("gamma", w.gamma, Range::closed(1.0, 7.0, "-"));
   w.from_deg = m.number("from_deg", w.from_deg,
                         Range{.lo = 0.0, .hi = 360.0, .hi_inclusive = false, .unit = "deg"});
-  w.spreading_s =
-      m.number("spreading_s", w.spreading_s, Range::closed(0.0, 100.0, "cos-2s exponent"));
-  w.components = static_cast<int>(m.integer("components", w.components, 1, 4096));
+  w.spreading_s = m.number("spreading_s", w.spreading_s,
+                           Range::closed(0.0, hydro::kMaxSpreadingExponent, "cos-2s exponent"));
+  w.components =
+      static_cast<int>(m.integer("components", w.components, 1, hydro::kMaxWaveComponents));
   if (m.has("gamma") && w.spectrum != "jonswap") {
     m.error("gamma", "only applies to spectrum: jonswap (spectrum is " + w.spectrum + ")");
   }
   if (w.spectrum != "none" && !w.sea_state && !w.hs && !w.wind_speed) {
     m.error("", "spectrum " + w.spectrum +
                     " needs one of sea_state (0..6), hs (m) or wind_speed (m/s)");
+  } else if (!m.file().has_errors()) {
+    // The physical limits of the sea these values make (hydro/waves.hpp: Hs <= 20 m whatever
+    // the form, steepness below 1/7), on the key that sets the offending number (the section
+    // when it came from a base file).
+    if (auto v = hydro::check_sea_limits(to_wave_spec(w, gravity))) {
+      std::string key = v->field == "wind_speed_19_5" ? "wind_speed"
+                        : v->field == "n_components"  ? "components"
+                                                      : v->field;
+      if (key == "hs" && !w.hs && w.sea_state) key = "sea_state";
+      if (key == "tp" && !m.has("tp")) key = m.has("hs") ? "hs" : "";
+      if (!key.empty() && !m.has(key)) key.clear();
+      m.error(key, v->message);
+    }
   }
   m.finish();
 }
@@ -73,7 +88,7 @@ void read_environment(MapReader m, EnvironmentSpec& e) {
                Range{.lo = 0.0, .hi = 1e-4, .lo_inclusive = false, .unit = "m^2/s"});
   e.air_density = m.number("air_density", e.air_density, Range::closed(0.5, 2.0, "kg/m^3"));
   e.gravity = m.number("gravity", e.gravity, Range::closed(9.7, 9.9, "m/s^2"));
-  read_waves(m.map("waves"), e.waves);
+  read_waves(m.map("waves"), e.waves, e.gravity);
   read_current(m.map("current"), e.current);
   read_wind(m.map("wind"), e.wind);
   m.finish();
@@ -99,6 +114,12 @@ void read_mission(MapReader m, MissionSpec& ms) {
   // other can replace it (scenarios/README.md).
   const bool had_route = !ms.route.empty(), had_waypoints = !ms.waypoints.empty();
   bool route_null = false, waypoints_null = false;
+  auto where_of = [&](const YAML::Mark& mk) {
+    return Diagnostic{m.file().path().string(), mk.line + 1, mk.column + 1, ""};
+  };
+  if (m.has("route") && !m.raw("route").IsNull()) ms.route_where = where_of(m.mark_of("route"));
+  if (m.has("waypoints") && !m.raw("waypoints").IsNull())
+    ms.route_where = where_of(m.mark_of("waypoints"));
   if (m.has("route") && m.raw("route").IsNull()) {
     ms.route.clear();
     route_null = true;
@@ -111,6 +132,7 @@ void read_mission(MapReader m, MissionSpec& ms) {
   } else if (m.has("waypoints")) {
     YAML::Node wps = m.raw("waypoints");
     ms.waypoints.clear();
+    ms.waypoint_where.clear();
     if (!wps.IsSequence() || wps.size() < 2) {
       m.error("waypoints", "expected a list of at least 2 waypoints [x_north_m, y_east_m]");
     } else {
@@ -122,7 +144,10 @@ void read_mission(MapReader m, MissionSpec& ms) {
         }
         auto x = scalar_number(m.file(), wps[i][0], what + "[0]", Range::any("m"));
         auto y = scalar_number(m.file(), wps[i][1], what + "[1]", Range::any("m"));
-        if (x && y) ms.waypoints.push_back({*x, *y});
+        if (x && y) {
+          ms.waypoints.push_back({*x, *y});
+          ms.waypoint_where.push_back(where_of(wps[i].Mark()));
+        }
       }
     }
   }
@@ -140,6 +165,15 @@ void read_mission(MapReader m, MissionSpec& ms) {
     }
   }
   ms.arrival_tolerance = m.number("arrival_tolerance", ms.arrival_tolerance, Range::positive("m"));
+  if (m.has("quay_clearance")) {
+    YAML::Node n = m.raw("quay_clearance");
+    if (n.IsScalar() && n.Scalar() == "auto") {
+      ms.quay_clearance.reset();
+    } else if (auto c = scalar_number(m.file(), n, m.key_path("quay_clearance"),
+                                      Range::closed(0.0, 1000.0, "m, or auto"))) {
+      ms.quay_clearance = *c;
+    }
+  }
   if (m.has("route") && m.has("waypoints") && !route_null && !waypoints_null) {
     m.error("waypoints", "give either route (a name in the map) or waypoints, not both");
   } else if (!ms.route.empty() && !ms.waypoints.empty()) {
@@ -386,6 +420,25 @@ void read_file(const std::filesystem::path& path, ScenarioSpec& spec,
 }
 
 }  // namespace
+
+hydro::WaveSpec to_wave_spec(const WavesSpec& w, double g) {
+  hydro::WaveSpec ws;
+  if (w.spectrum == "pierson-moskowitz") ws.kind = hydro::SpectrumKind::PiersonMoskowitz;
+  if (w.spectrum == "jonswap") ws.kind = hydro::SpectrumKind::Jonswap;
+  if (w.hs) {
+    ws.hs = *w.hs;
+  } else if (w.sea_state) {
+    ws.hs = hydro::douglas_sea_state_hs(*w.sea_state);
+  }
+  if (w.tp) ws.tp = *w.tp;
+  if (w.wind_speed && !w.hs && !w.sea_state) ws.wind_speed_19_5 = *w.wind_speed;
+  ws.gamma = w.gamma;
+  ws.from_deg = w.from_deg;
+  ws.spreading_s = w.spreading_s;
+  ws.n_components = w.components;
+  ws.g = g;
+  return ws;
+}
 
 void check_scenario(const ScenarioSpec& spec, std::vector<Diagnostic>& diags) {
   const std::string f = spec.file.string();
