@@ -1,15 +1,21 @@
 // usvsim bench SUITE: every case x controller x repetition in parallel; results.csv,
 // summary.csv, report.md and figures (tools/report.py) in --out.
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "usvsim/bench.hpp"
+#include "usvsim/telemetry.hpp"
 #ifdef USVSIM_HAVE_RENDER
 #include "usvsim/render/render_run.hpp"
 #endif
@@ -26,6 +32,21 @@ struct BenchArgs {
   bool video = false;
   double video_duration = 60.0;
   std::string video_controller;
+  // Sharding and SLURM.
+  std::string shard;  // "K/N"
+  bool slurm = false;
+  int shards = 0;
+  bool submit = false;
+  std::vector<std::string> sbatch_args;  // extra #SBATCH lines, e.g. --partition=short
+  std::vector<std::string> slurm_setup;  // shell lines before the run, e.g. module load ...
+  std::string slurm_templates;           // folder of the templates (default tools/slurm)
+};
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::filesystem::path out;
+  bool no_figures = false;
+  bool quiet = false;
 };
 
 #ifdef USVSIM_HAVE_RENDER
@@ -87,13 +108,212 @@ bool draw_figures(const std::filesystem::path& out_dir) {
   return true;
 }
 
+// "K/N" with 1 <= K <= N: sets the shard; false on anything else.
+bool parse_shard(const std::string& s, int& k, int& n) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == s.size()) return false;
+  const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
+  const auto digits = [](const std::string& t) {
+    return t.size() <= 6 &&
+           std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (!digits(a) || !digits(b)) return false;
+  k = std::stoi(a);
+  n = std::stoi(b);
+  return n >= 1 && k >= 1 && k <= n;
+}
+
+// A word for a POSIX shell, single-quoted.
+std::string sh_quote(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) {
+    s.replace(p, from.size(), to);
+  }
+  return s;
+}
+
+// Runs a command, returns its stdout (trailing newline removed) and exit status.
+int capture(const std::string& cmd, std::string& out) {
+  out.clear();
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return -1;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  const int st = pclose(p);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+// `bench SUITE --slurm --shards N`: writes DIR/slurm/{bench_array,merge}.sbatch from the
+// templates; with --submit submits both (the merge afterok the array) and prints the job ids
+// and the command to watch them.
+int write_slurm_jobs(const usvsim::SuiteSpec& suite, const BenchArgs& a) {
+  namespace fs = std::filesystem;
+  const fs::path tdir = a.slurm_templates.empty() ? fs::path(USVSIM_SOURCE_DIR) / "tools" / "slurm"
+                                                  : fs::path(a.slurm_templates);
+  const fs::path out = fs::absolute(a.opt.out_dir).lexically_normal();
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    std::fprintf(stderr, "bench: cannot find the usvsim executable (/proc/self/exe)\n");
+    return 1;
+  }
+  std::string bench_args;
+  if (a.opt.repeats) bench_args += " --repeats " + std::to_string(*a.opt.repeats);
+  if (a.opt.duration) {
+    std::ostringstream d;
+    d.precision(17);
+    d << *a.opt.duration;
+    bench_args += " --duration " + d.str();
+  }
+  if (!a.opt.filter.empty()) bench_args += " --filter " + sh_quote(a.opt.filter);
+  {
+    std::ostringstream t;
+    t.precision(17);
+    t << a.opt.timeout_s;
+    bench_args += " --timeout " + t.str();
+  }
+  if (!a.opt.keep_telemetry) bench_args += " --no-telemetry";
+  const bool figures = !a.no_figures && a.opt.keep_telemetry;
+  const std::string merge_args = figures ? "" : "--no-figures";
+  std::string extra, setup;
+  for (const auto& s : a.sbatch_args) extra += "#SBATCH " + s + "\n";
+  for (const auto& s : a.slurm_setup) setup += s + "\n";
+  std::string plugin_export;
+  if (const char* pp = std::getenv("USVSIM_PLUGIN_PATH"); pp != nullptr && *pp != '\0') {
+    plugin_export = "export USVSIM_PLUGIN_PATH=" + sh_quote(pp);
+  }
+  const int cpus = a.opt.jobs > 0 ? a.opt.jobs : 1;
+  const auto fill = [&](const std::string& name) -> std::string {
+    std::ifstream in(tdir / name);
+    if (!in) throw std::runtime_error("template " + (tdir / name).string() + " not found");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string t = ss.str();
+    t = replace_all(t, "@JOB_NAME@", "usvsim-" + usvsim::safe_file_component(suite.name));
+    t = replace_all(t, "@SHARDS@", std::to_string(a.shards));
+    t = replace_all(t, "@CPUS@", std::to_string(cpus));
+    t = replace_all(t, "@SBATCH_EXTRA@\n", extra);
+    t = replace_all(t, "@SETUP@\n", setup);
+    t = replace_all(t, "@PLUGIN_PATH_EXPORT@", plugin_export);
+    t = replace_all(t, "@USVSIM@", sh_quote(exe.string()));
+    t = replace_all(t, "@SUITE@", sh_quote(fs::absolute(suite.file).lexically_normal().string()));
+    t = replace_all(t, "@BENCH_ARGS@", bench_args.empty() ? "" : bench_args.substr(1));
+    t = replace_all(t, "@MERGE_ARGS@", merge_args);
+    // #SBATCH lines take no quotes: the folder goes in as it is (it must have no spaces).
+    std::string lines;
+    std::istringstream is(t);
+    for (std::string line; std::getline(is, line);) {
+      lines += replace_all(line, "@OUT@",
+                           line.rfind("#SBATCH", 0) == 0 ? out.string() : sh_quote(out.string())) +
+               "\n";
+    }
+    return lines;
+  };
+  if (out.string().find_first_of(" \t\n'\"") != std::string::npos) {
+    std::fprintf(stderr, "bench: --out %s: SLURM's --output cannot hold spaces or quotes\n",
+                 out.c_str());
+    return 2;
+  }
+  const fs::path sdir = out / "slurm";
+  std::string array_script, merge_script;
+  try {
+    array_script = fill("bench_array.sbatch.in");
+    merge_script = fill("merge.sbatch.in");
+    fs::create_directories(sdir);
+    usvsim::write_file_checked(sdir / "bench_array.sbatch", array_script);
+    usvsim::write_file_checked(sdir / "merge.sbatch", merge_script);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench: %s\n", e.what());
+    return 2;
+  }
+  const std::string arr = (sdir / "bench_array.sbatch").string();
+  const std::string mrg = (sdir / "merge.sbatch").string();
+  std::printf("slurm: %s (%d array tasks, %d cpus each)\nslurm: %s (merge)\n", arr.c_str(),
+              a.shards, cpus, mrg.c_str());
+  if (!a.submit) {
+    std::printf(
+        "submit with:\n  JOB=$(sbatch --parsable %s)\n  sbatch --dependency=afterok:$JOB %s\n"
+        "or rerun with --submit\n",
+        sh_quote(arr).c_str(), sh_quote(mrg).c_str());
+    return 0;
+  }
+  std::string id, mid;
+  if (capture("sbatch --parsable " + sh_quote(arr), id) != 0 || id.empty()) {
+    std::fprintf(stderr, "bench: sbatch %s failed%s%s\n", arr.c_str(), id.empty() ? "" : ": ",
+                 id.c_str());
+    return 1;
+  }
+  id = id.substr(0, id.find(';'));  // "jobid;cluster" on federated clusters
+  if (capture("sbatch --parsable --dependency=afterok:" + id + " " + sh_quote(mrg), mid) != 0 ||
+      mid.empty()) {
+    std::fprintf(stderr, "bench: sbatch of the merge job failed%s%s (array job %s is queued)\n",
+                 mid.empty() ? "" : ": ", mid.c_str(), id.c_str());
+    return 1;
+  }
+  mid = mid.substr(0, mid.find(';'));
+  std::printf("slurm: submitted array job %s (%d shards) and merge job %s (afterok:%s)\n",
+              id.c_str(), a.shards, mid.c_str(), id.c_str());
+  std::printf("job: %s\nmerge_job: %s\n", id.c_str(), mid.c_str());
+  std::printf("watch: squeue -j %s,%s   (afterwards: sacct -j %s,%s)\n", id.c_str(), mid.c_str(),
+              id.c_str(), mid.c_str());
+  std::printf("progress: tail -f %s/shard-*.err\nreport: %s once job %s has finished\n",
+              sdir.c_str(), (out / "report.md").c_str(), mid.c_str());
+  return 0;
+}
+
+// `bench merge DIR... --out OUT`.
+int run_merge(const MergeArgs& m) {
+  if (m.out.empty()) {
+    std::fprintf(stderr, "bench merge: --out is required\n");
+    return 2;
+  }
+  std::vector<std::filesystem::path> dirs(m.dirs.begin(), m.dirs.end());
+  usvsim::MergedBench mb;
+  try {
+    mb = usvsim::merge_bench_shards(dirs, m.out);
+  } catch (const usvsim::BenchMergeError& e) {
+    std::fprintf(stderr, "bench merge: %s\n", e.what());
+    return 2;
+  } catch (const usvsim::ConfigError& e) {
+    for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.str().c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench merge: %s\n", e.what());
+    return 1;
+  }
+  if (!m.quiet) {
+    for (const auto& line : mb.progress) std::fprintf(stderr, "bench merge: %s\n", line.c_str());
+  }
+  try {
+    usvsim::write_bench_outputs(mb.suite, mb.options, mb.report);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench merge: %s\n", e.what());
+    return 1;
+  }
+  bool figures_ok = true;
+  if (!m.no_figures && mb.options.keep_telemetry) figures_ok = draw_figures(mb.options.out_dir);
+  std::printf("%s", usvsim::bench_summary_table(mb.report).c_str());
+  std::printf(
+      "%zu runs from %d shards, %d failed, %.1f s of shard wall time (longest %.1f s)\n"
+      "report: %s\n",
+      mb.report.runs.size(), mb.report.merged_shards, mb.report.failed, mb.report.wall_time_s,
+      mb.report.longest_shard_s, (mb.options.out_dir / "report.md").c_str());
+  if (mb.report.failed > 0) return 1;
+  return figures_ok ? 0 : 1;
+}
+
 usvsim::cli::CommandRegistrar reg{
     "bench", 60, [](CLI::App& app) -> usvsim::cli::RunFn {
       auto a = std::make_shared<BenchArgs>();
       auto* sub = app.add_subcommand(
           "bench", "Run a suite (cases x controllers x repetitions) and write a report");
-      sub->add_option("SUITE", a->suite, "suite YAML file (e.g. scenarios/paper/suite.yaml)")
-          ->required();
+      sub->add_option("SUITE", a->suite, "suite YAML file (e.g. scenarios/paper/suite.yaml)");
       sub->add_option("--out", a->opt.out_dir, "output folder")->capture_default_str();
       sub->add_option("--jobs,-j", a->opt.jobs, "worker threads (0: all cores)")
           ->capture_default_str();
@@ -109,14 +329,66 @@ usvsim::cli::CommandRegistrar reg{
           "--no-telemetry", [a](int64_t) { a->opt.keep_telemetry = false; },
           "do not keep per-run telemetry");
       sub->add_flag("--quiet,-q", a->quiet, "no progress output");
+      sub->add_option("--shard", a->shard,
+                      "K/N: run only shard K of N (plan index mod N = K-1); merge the shard "
+                      "folders with `bench merge`");
+      sub->add_flag("--slurm", a->slurm,
+                    "write a SLURM array job (one task per shard) and a dependent merge job "
+                    "to DIR/slurm instead of running");
+      sub->add_option("--shards", a->shards, "with --slurm: number of shards (array tasks)");
+      sub->add_flag("--submit", a->submit, "with --slurm: submit both jobs with sbatch");
+      sub->add_option("--sbatch-arg", a->sbatch_args,
+                      "with --slurm: an extra #SBATCH line, e.g. --partition=short (repeatable)");
+      sub->add_option("--slurm-setup", a->slurm_setup,
+                      "with --slurm: a shell line run before usvsim, e.g. 'module load gcc' "
+                      "(repeatable)");
+      sub->add_option("--slurm-templates", a->slurm_templates,
+                      "with --slurm: folder of the job templates (default tools/slurm)");
+      auto m = std::make_shared<MergeArgs>();
+      auto* msub = sub->add_subcommand(
+          "merge", "Merge the folders of `bench --shard K/N` into the outputs of one run");
+      msub->add_option("DIR", m->dirs, "shard folders")->required();
+      msub->add_option("--out", m->out, "output folder of the merged report")->required();
+      msub->add_flag("--no-figures", m->no_figures, "skip tools/report.py");
+      msub->add_flag("--quiet,-q", m->quiet, "no per-shard progress lines");
 #ifdef USVSIM_HAVE_RENDER
       sub->add_flag("--video", a->video, "also render one run per case to DIR/videos/CASE.mp4");
       sub->add_option("--video-duration", a->video_duration, "s of each video (default 60)");
       sub->add_option("--video-controller", a->video_controller,
                       "controller of the videos (default: the first)");
 #endif
-      return [a, sub]() -> int {
+      return [a, sub, m, msub]() -> int {
         // Exit codes: 0 ok, 1 a run failed, 2 bad input, 130 interrupted.
+        if (msub->parsed()) return run_merge(*m);
+        if (a->suite.empty()) {
+          std::fprintf(stderr,
+                       "bench: SUITE is required (usvsim bench SUITE ..., or usvsim bench merge "
+                       "DIR... --out OUT)\n");
+          return 2;
+        }
+        if (!a->shard.empty()) {
+          if (!parse_shard(a->shard, a->opt.shard_index, a->opt.shard_count)) {
+            std::fprintf(stderr,
+                         "bench: --shard must be K/N with integers 1 <= K <= N (got '%s')\n",
+                         a->shard.c_str());
+            return 2;
+          }
+          if (a->slurm) {
+            std::fprintf(stderr, "bench: --shard and --slurm exclude each other\n");
+            return 2;
+          }
+        }
+        if (a->slurm && a->shards < 1) {
+          std::fprintf(stderr, "bench: --slurm needs --shards N with N >= 1 (got %d)\n", a->shards);
+          return 2;
+        }
+        if (!a->slurm && (sub->get_option("--shards")->count() > 0 || a->submit ||
+                          !a->sbatch_args.empty() || !a->slurm_setup.empty())) {
+          std::fprintf(stderr,
+                       "bench: --shards, --submit, --sbatch-arg and --slurm-setup go with "
+                       "--slurm\n");
+          return 2;
+        }
         if (sub->get_option("--repeats")->count() > 0) {
           if (a->repeats < 1) {
             std::fprintf(stderr, "bench: --repeats must be an integer >= 1 (got %d)\n", a->repeats);
@@ -155,9 +427,17 @@ usvsim::cli::CommandRegistrar reg{
           for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.str().c_str());
           return 2;
         }
+        if (a->slurm) return write_slurm_jobs(suite, *a);
+        {
+          // A manifest left from an earlier run must not describe this one.
+          std::error_code ec;
+          std::filesystem::remove(a->opt.out_dir / "shard.json", ec);
+        }
         const auto report = usvsim::run_bench(suite, a->opt);
         try {
           usvsim::write_bench_outputs(suite, a->opt, report);
+          // Last: a shard.json means every other output of the folder was written.
+          usvsim::write_shard_manifest(suite, a->opt, report);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "bench: %s\n", e.what());
           return 1;

@@ -1,5 +1,6 @@
 #include "usvsim/bench.hpp"
 
+#include "usvsim/bench_stats.hpp"
 #include "usvsim/isolation.hpp"
 #include "usvsim/telemetry.hpp"
 
@@ -160,6 +161,7 @@ std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& opt
       if (!options.filter.empty() && fnmatch(options.filter.c_str(), key.c_str(), 0) != 0) continue;
       for (int i = 0; i < reps; ++i) {
         BenchRun r;
+        r.plan_index = runs.size();
         r.case_name = c.name;
         r.controller_name = ctrl.name;
         r.repetition = i;
@@ -178,6 +180,12 @@ std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& opt
 BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
   BenchReport report;
   report.runs = plan_bench(suite, options);
+  if (options.shard_count > 1) {
+    // This shard's runs only: plan index i with i % N == K - 1.
+    const auto n_shards = static_cast<size_t>(options.shard_count);
+    const auto k = static_cast<size_t>(options.shard_index - 1);
+    std::erase_if(report.runs, [&](const BenchRun& r) { return r.plan_index % n_shards != k; });
+  }
   const size_t n = report.runs.size();
   unsigned jobs =
       options.jobs > 0 ? static_cast<unsigned>(options.jobs) : std::thread::hardware_concurrency();
@@ -344,6 +352,7 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     }
     write_file_checked(file, f.str());
   }
+  write_file_checked(options.out_dir / "stats.csv", bench_stats_csv(report));
   {
     const auto file = options.out_dir / "report.md";
     std::ostringstream f;
@@ -356,6 +365,14 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     f << "usvsim " << USVSIM_VERSION << ", suite `" << suite.file.string() << "`, "
       << report.runs.size() << " runs in " << fmt(report.wall_time_s, 4) << " s wall time, "
       << report.failed << " failed.\n\n";
+    if (report.merged_shards > 0) {
+      f << "Merged from " << report.merged_shards << " shards (`usvsim bench merge`): the wall "
+        << "time above is the sum of the shards' wall times; the longest shard took "
+        << fmt(report.longest_shard_s, 4) << " s.\n\n";
+    } else if (options.shard_count > 1) {
+      f << "Shard " << options.shard_index << "/" << options.shard_count
+        << " of the suite: only this shard's runs; `usvsim bench merge` combines the shards.\n\n";
+    }
     f << "## Summary (mean over repetitions; change against the PID baseline)\n\n";
     f << "| case | controller | runs | RMS XTE [m] (min–max) | Δ vs PID | max XTE [m] | battery "
          "[Ah] (min–max) | Δ vs PID | "
@@ -373,6 +390,7 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
         << fmt(mx.mean, 4) << " | " << fmt(bat.mean, 4) << " (" << fmt(bat.min, 4) << "–"
         << fmt(bat.max, 4) << ") | " << db << " | " << fmt(tm.mean, 5) << " |\n";
     }
+    f << "\n" << bench_stats_markdown(report);
     f << "\n## Figures\n\n"
          "![RMS cross-track error](figures/xte.png)\n\n"
          "![Battery usage](figures/battery.png)\n\n"
@@ -422,6 +440,154 @@ void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
     }
     write_file_checked(file, f.str());
   }
+}
+
+// --- Statistics ---
+
+namespace {
+
+// One metric of one case x controller group, with its comparison against the baseline.
+struct GroupStats {
+  stats::MeanCI ci;
+  bool has_baseline = false;
+  stats::PairedTest paired;
+  double baseline_mean = 0.0;  // baseline's mean over the paired seeds
+};
+
+GroupStats group_stats(const std::vector<Group>& groups, const Group& g, const MetricDef& md) {
+  GroupStats s;
+  std::vector<double> v;
+  for (const auto* r : g.runs) {
+    if (!r->result.failed) v.push_back(md.fn(*r));
+  }
+  // One bootstrap stream per group and metric, from their names: the same on every run.
+  s.ci = stats::bootstrap_mean_ci(v, stats::fnv1a(g.case_name + "/" + g.controller + "/" + md.name),
+                                  10000, 0.95);
+  const Group* b = baseline_of(groups, g);
+  if (b == nullptr || b == &g) return s;
+  s.has_baseline = true;
+  // Pairs: the same seed (same sensor noise, gusts and wave realisation), both successful.
+  std::vector<double> a, base;
+  for (const auto* r : g.runs) {
+    if (r->result.failed) continue;
+    for (const auto* q : b->runs) {
+      if (!q->result.failed && q->seed == r->seed) {
+        a.push_back(md.fn(*r));
+        base.push_back(md.fn(*q));
+        break;
+      }
+    }
+  }
+  s.paired = stats::paired_t_test(a, base, 0.95);
+  double sum = 0.0;
+  for (const double x : base) sum += x;
+  s.baseline_mean = base.empty() ? std::nan("") : sum / static_cast<double>(base.size());
+  return s;
+}
+
+std::string num(double v, int precision = 6) { return std::isfinite(v) ? fmt(v, precision) : ""; }
+
+std::string pct_of(double diff, double base) {
+  return std::abs(base) > 0.0 ? num(100.0 * diff / base, 3) : "";
+}
+
+std::string p_text(double p) {
+  if (!std::isfinite(p)) return "—";
+  if (p < 1e-4) return "< 0.0001";
+  return fmt(p, 3);
+}
+
+}  // namespace
+
+std::string bench_stats_csv(const BenchReport& report) {
+  const auto groups = group_runs(report);
+  std::ostringstream f;
+  f << "case,controller,metric,n,mean,ci95_lo,ci95_hi,baseline,pairs,diff_mean,diff_ci95_lo,"
+       "diff_ci95_hi,change_pct,change_ci95_lo_pct,change_ci95_hi_pct,t,p_paired_t,separated\n";
+  for (const auto& g : groups) {
+    for (const auto& md : kMetrics) {
+      const GroupStats s = group_stats(groups, g, md);
+      f << csv_field(g.case_name) << ',' << csv_field(g.controller) << ',' << md.name << ','
+        << s.ci.n << ',' << num(s.ci.mean, 9) << ',' << num(s.ci.lo, 9) << ',' << num(s.ci.hi, 9);
+      if (s.has_baseline) {
+        const auto& t = s.paired;
+        f << ",pid," << t.n << ',' << num(t.mean_diff, 9) << ',' << num(t.lo, 9) << ','
+          << num(t.hi, 9) << ',' << pct_of(t.mean_diff, s.baseline_mean) << ','
+          << pct_of(t.lo, s.baseline_mean) << ',' << pct_of(t.hi, s.baseline_mean) << ','
+          << num(t.t, 6) << ',' << num(t.p, 6) << ','
+          << (std::isfinite(t.p) ? (t.p < 0.05 ? "1" : "0") : "");
+      } else {
+        f << ",,,,,,,,,,";
+      }
+      f << '\n';
+    }
+  }
+  return f.str();
+}
+
+std::string bench_stats_markdown(const BenchReport& report) {
+  const auto groups = group_runs(report);
+  const MetricDef* shown[] = {&kMetrics[0], &kMetrics[2]};  // RMS XTE, battery
+  const char* label[] = {"RMS XTE", "battery"};
+  std::ostringstream f;
+  f << "## Statistics (95 % confidence intervals, paired comparison with PID)\n\n"
+       "Mean over the successful repetitions with a 95 % percentile-bootstrap interval (10 000 "
+       "resamples, seeded by the case, controller and metric names, so every report gives the "
+       "same interval). Δ vs PID is the mean *paired* difference over the seeds both "
+       "controllers ran (a seed fixes the sensor noise, gusts and wave realisation), in % of "
+       "PID's mean over those seeds, with the 95 % Student-t interval of the mean difference "
+       "and the two-sided p-value of the paired t-test (PID's mean treated as fixed in the %). "
+       "All metrics are in `stats.csv`.\n\n";
+  f << "| case | controller | runs | RMS XTE [m] [95 % CI] | Δ XTE vs PID [95 % CI] | p | "
+       "battery [Ah] [95 % CI] | Δ battery vs PID [95 % CI] | p |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> verdicts;
+  for (const auto& g : groups) {
+    f << "| " << g.case_name << " | " << g.controller << " | " << g.runs.size() << " |";
+    for (int k = 0; k < 2; ++k) {
+      const GroupStats s = group_stats(groups, g, *shown[k]);
+      f << ' ' << num(s.ci.mean, 4);
+      if (std::isfinite(s.ci.lo)) f << " [" << fmt(s.ci.lo, 4) << ", " << fmt(s.ci.hi, 4) << "]";
+      f << " |";
+      if (!s.has_baseline) {
+        f << " — | — |";
+        continue;
+      }
+      const auto& t = s.paired;
+      const std::string d = pct_of(t.mean_diff, s.baseline_mean);
+      f << ' ' << (d.empty() ? "—" : d + " %");
+      if (std::isfinite(t.lo) && !pct_of(t.lo, s.baseline_mean).empty()) {
+        f << " [" << pct_of(t.lo, s.baseline_mean) << ", " << pct_of(t.hi, s.baseline_mean) << "]";
+      }
+      f << " | " << p_text(t.p) << " |";
+      std::ostringstream v;
+      v << "- " << g.case_name << ", " << g.controller << " vs pid, " << label[k] << ": ";
+      if (t.n < 2) {
+        v << "**cannot be decided**: " << t.n << " paired repetition(s); a paired test needs at "
+          << "least 2.";
+      } else if (t.p < 0.05) {
+        v << "separated (p " << (t.p < 1e-4 ? "" : "= ") << p_text(t.p) << ", " << t.n
+          << " pairs).";
+      } else {
+        v << "**not separated** (p = " << p_text(t.p) << ", " << t.n << " pairs; the 95 % CI of "
+          << "the change contains 0): " << t.n << " repetitions are too few to separate "
+          << g.controller << " from pid here";
+        if (std::isfinite(t.n_for_power80)) {
+          v << "; about " << static_cast<long>(t.n_for_power80)
+            << " pairs would give 80 % power at the observed difference.";
+        } else {
+          v << " (no difference observed).";
+        }
+      }
+      verdicts.push_back(v.str());
+    }
+    f << "\n";
+  }
+  if (!verdicts.empty()) {
+    f << "\nCan the repetitions separate the controllers (paired t-test, 5 % level)?\n\n";
+    for (const auto& v : verdicts) f << v << "\n";
+  }
+  return f.str();
 }
 
 }  // namespace usvsim

@@ -1,0 +1,359 @@
+// Sharded benchmarks: the manifest each shard folder carries (shard.json) and the merge of
+// shard folders into the outputs of one unsharded run.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "usvsim/bench.hpp"
+#include "usvsim/bench_stats.hpp"
+#include "usvsim/telemetry.hpp"
+
+namespace usvsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* kFormat = "usvsim-bench-shard/1";
+
+// Doubles travel as C99 hex floats: exact, and NaN/inf survive (JSON numbers cannot hold them).
+std::string hexf(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", v);
+  return buf;
+}
+
+double unhexf(const json& j) {
+  if (!j.is_string()) throw BenchMergeError("expected a hex float string, got " + j.dump());
+  const std::string s = j.get<std::string>();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') throw BenchMergeError("bad number '" + s + "'");
+  return v;
+}
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string run_key(const json& r) {
+  return r.at("case").get<std::string>() + "/" + r.at("controller").get<std::string>() + " rep" +
+         std::to_string(r.at("repetition").get<int>());
+}
+
+std::string list_some(const std::vector<std::string>& items, size_t max_items = 20) {
+  std::string s;
+  for (size_t i = 0; i < items.size() && i < max_items; ++i) s += (i ? ", " : "") + items[i];
+  if (items.size() > max_items)
+    s += ", ... and " + std::to_string(items.size() - max_items) + " more";
+  return s;
+}
+
+// Links (or, across file systems, copies) a run folder into the merged output.
+void copy_run_dir(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::remove_all(to, ec);
+  if (!fs::exists(from)) return;  // --no-telemetry runs may have no folder
+  fs::create_directories(to.parent_path());
+  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::create_hard_links, ec);
+  if (ec) {
+    fs::remove_all(to, ec);
+    ec.clear();
+    fs::copy(from, to, fs::copy_options::recursive, ec);
+    if (ec) {
+      throw std::runtime_error("cannot copy " + from.string() + " to " + to.string() + ": " +
+                               ec.message());
+    }
+  }
+}
+
+}  // namespace
+
+std::string suite_identity(const SuiteSpec& suite, const BenchOptions& options) {
+  std::ostringstream s;
+  s << "usvsim " << USVSIM_VERSION << "\n"
+    << "name " << suite.name << "\nseed " << suite.seed << "\nrepetitions " << suite.repetitions
+    << "\nduration " << (suite.duration ? hexf(*suite.duration) : "-") << "\n";
+  for (const auto& c : suite.cases) {
+    const std::string b = file_bytes(c.scenario);
+    s << "case " << c.name << " " << b.size() << "\n" << b << "\n";
+  }
+  for (const auto& c : suite.controllers) {
+    const std::string b = file_bytes(c.file);
+    s << "controller " << c.name << " " << b.size() << "\n" << b << "\n";
+  }
+  s << "repeats " << options.repeats.value_or(suite.repetitions) << "\nfilter " << options.filter
+    << "\nrun_duration " << (options.duration ? hexf(*options.duration) : "-") << "\n";
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(stats::fnv1a(s.str())));
+  return buf;
+}
+
+void write_shard_manifest(const SuiteSpec& suite, const BenchOptions& options,
+                          const BenchReport& report) {
+  json m;
+  m["format"] = kFormat;
+  m["usvsim_version"] = USVSIM_VERSION;
+  m["suite_identity"] = suite_identity(suite, options);
+  m["suite_name"] = suite.name;
+  m["suite_file"] = suite.file.string();
+  m["suite_file_absolute"] = fs::absolute(suite.file).lexically_normal().string();
+  m["shard"] = options.shard_index;
+  m["shards"] = options.shard_count;
+  BenchOptions unsharded = options;
+  unsharded.shard_count = 1;
+  m["planned_runs"] = plan_bench(suite, unsharded).size();
+  m["repeats"] = options.repeats.value_or(suite.repetitions);
+  m["filter"] = options.filter;
+  m["duration"] = options.duration ? json(hexf(*options.duration)) : json(nullptr);
+  m["keep_telemetry"] = options.keep_telemetry;
+  m["timeout_s"] = options.timeout_s;
+  m["complete"] = !report.interrupted;
+  m["wall_time_s"] = report.wall_time_s;
+  json runs = json::array();
+  for (const auto& r : report.runs) {
+    const auto& x = r.result.metrics;
+    json sat = json::array();
+    for (const double v : x.saturation_fraction) sat.push_back(hexf(v));
+    runs.push_back({
+        {"index", r.plan_index},
+        {"case", r.case_name},
+        {"controller", r.controller_name},
+        {"repetition", r.repetition},
+        {"seed", r.seed},
+        {"run_dir", fs::relative(r.run_dir, options.out_dir).generic_string()},
+        {"plugin", r.result.controller},
+        {"scenario", r.result.scenario},
+        {"sim_time_s", hexf(r.result.sim_time_s)},
+        {"wall_time_s", hexf(r.result.wall_time_s)},
+        {"completed", r.result.completed},
+        {"failed", r.result.failed},
+        {"reason", r.result.failure_reason},
+        {"metrics",
+         {{"rms_xte_m", hexf(x.rms_xte_m)},
+          {"max_xte_m", hexf(x.max_xte_m)},
+          {"battery_Ah", hexf(x.battery_Ah)},
+          {"completion_time_s", hexf(x.completion_time_s)},
+          {"control_effort_Ns", hexf(x.control_effort_Ns)},
+          {"energy_Wh", hexf(x.energy_Wh)},
+          {"path_time_s", hexf(x.path_time_s)},
+          {"saturation_fraction", sat},
+          {"collisions", x.collisions},
+          {"completed", x.completed}}},
+    });
+  }
+  m["runs"] = runs;
+  write_file_checked(options.out_dir / "shard.json", m.dump(1) + "\n");
+}
+
+MergedBench merge_bench_shards(const std::vector<fs::path>& shard_dirs, const fs::path& out_dir) {
+  if (shard_dirs.empty()) throw BenchMergeError("no shard folders given");
+  std::vector<json> manifests;
+  for (const auto& d : shard_dirs) {
+    const fs::path f = d / "shard.json";
+    if (!fs::is_regular_file(f)) {
+      throw BenchMergeError(d.string() +
+                            ": no shard.json (not an output folder of `usvsim bench`)");
+    }
+    try {
+      manifests.push_back(json::parse(file_bytes(f)));
+      if (manifests.back().value("format", "") != kFormat) {
+        throw BenchMergeError(f.string() + ": not a " + std::string(kFormat) + " manifest");
+      }
+    } catch (const json::exception& e) {
+      throw BenchMergeError(f.string() + ": unreadable manifest: " + e.what());
+    }
+    std::error_code ec;
+    if (fs::equivalent(d, out_dir, ec)) {
+      throw BenchMergeError("--out " + out_dir.string() + " is the shard folder " + d.string() +
+                            ": merge into a different folder");
+    }
+  }
+  MergedBench mb;
+  try {
+    const json& m0 = manifests[0];
+    const auto field = [](const json& m, const char* k) { return m.at(k).dump(); };
+    for (size_t i = 1; i < manifests.size(); ++i) {
+      for (const char* k : {"usvsim_version", "suite_identity", "shards", "planned_runs"}) {
+        if (field(manifests[i], k) != field(m0, k)) {
+          throw BenchMergeError("shards of different " +
+                                std::string(std::string(k) == "usvsim_version"
+                                                ? "usvsim versions"
+                                                : "suites or plans") +
+                                ": " + shard_dirs[0].string() + " has " + k + " " + field(m0, k) +
+                                ", " + shard_dirs[i].string() + " has " + field(manifests[i], k));
+        }
+      }
+    }
+    if (m0.at("usvsim_version").get<std::string>() != USVSIM_VERSION) {
+      throw BenchMergeError("the shards were run by usvsim " +
+                            m0.at("usvsim_version").get<std::string>() +
+                            ", this is usvsim " USVSIM_VERSION ": merge with the same version");
+    }
+    const int n_shards = m0.at("shards").get<int>();
+    const auto planned = m0.at("planned_runs").get<size_t>();
+
+    // Each shard once.
+    std::map<int, size_t> shard_of;
+    for (size_t i = 0; i < manifests.size(); ++i) {
+      const int k = manifests[i].at("shard").get<int>();
+      const auto [it, fresh] = shard_of.emplace(k, i);
+      if (!fresh) {
+        throw BenchMergeError("shard " + std::to_string(k) + "/" + std::to_string(n_shards) +
+                              " given twice: " + shard_dirs[it->second].string() + " and " +
+                              shard_dirs[i].string());
+      }
+    }
+
+    // Every run of the plan exactly once.
+    std::vector<int> owner(planned, -1);
+    std::vector<std::string> duplicated;
+    for (size_t i = 0; i < manifests.size(); ++i) {
+      for (const auto& r : manifests[i].at("runs")) {
+        const auto idx = r.at("index").get<size_t>();
+        if (idx >= planned) {
+          throw BenchMergeError(shard_dirs[i].string() + ": run index " + std::to_string(idx) +
+                                " outside the plan of " + std::to_string(planned) + " runs");
+        }
+        if (owner[idx] >= 0) {
+          duplicated.push_back(run_key(r) + " (in " +
+                               shard_dirs[static_cast<size_t>(owner[idx])].string() + " and " +
+                               shard_dirs[i].string() + ")");
+        } else {
+          owner[idx] = static_cast<int>(i);
+        }
+      }
+    }
+    if (!duplicated.empty()) {
+      throw BenchMergeError(std::to_string(duplicated.size()) +
+                            " run(s) duplicated: " + list_some(duplicated));
+    }
+
+    // The suite, from the file the shards recorded; it must still be the suite they ran.
+    fs::path suite_file = m0.at("suite_file").get<std::string>();
+    const fs::path suite_abs = m0.at("suite_file_absolute").get<std::string>();
+    std::error_code ec;
+    if (!fs::exists(suite_file) || !fs::equivalent(suite_file, suite_abs, ec))
+      suite_file = suite_abs;
+    if (!fs::exists(suite_file)) {
+      throw BenchMergeError("the shards' suite " + suite_abs.string() +
+                            " is not there: merge where the suite and its files are");
+    }
+    mb.suite = load_suite(suite_file);
+    mb.options.out_dir = out_dir;
+    mb.options.repeats = m0.at("repeats").get<int>();
+    mb.options.filter = m0.at("filter").get<std::string>();
+    if (!m0.at("duration").is_null()) mb.options.duration = unhexf(m0.at("duration"));
+    mb.options.keep_telemetry = m0.at("keep_telemetry").get<bool>();
+    mb.options.timeout_s = m0.at("timeout_s").get<double>();
+    if (suite_identity(mb.suite, mb.options) != m0.at("suite_identity").get<std::string>()) {
+      throw BenchMergeError("the suite " + suite_file.string() +
+                            " (or a scenario or controller file it names) changed since the "
+                            "shards ran: its identity no longer matches theirs");
+    }
+    const std::vector<BenchRun> plan = plan_bench(mb.suite, mb.options);
+    if (plan.size() != planned) {
+      throw BenchMergeError("the suite now plans " + std::to_string(plan.size()) +
+                            " runs, the shards " + std::to_string(planned));
+    }
+
+    std::vector<std::string> missing;
+    for (size_t i = 0; i < planned; ++i) {
+      if (owner[i] < 0) {
+        missing.push_back(plan[i].case_name + "/" + plan[i].controller_name + " rep" +
+                          std::to_string(plan[i].repetition) + " (shard " +
+                          std::to_string(i % static_cast<size_t>(n_shards) + 1) + "/" +
+                          std::to_string(n_shards) + ")");
+      }
+    }
+    for (int k = 1; k <= n_shards; ++k) {
+      const auto it = shard_of.find(k);
+      if (it == shard_of.end()) {
+        mb.progress.push_back("shard " + std::to_string(k) + "/" + std::to_string(n_shards) +
+                              ": missing");
+        continue;
+      }
+      const json& m = manifests[it->second];
+      mb.progress.push_back(
+          "shard " + std::to_string(k) + "/" + std::to_string(n_shards) + ": " +
+          shard_dirs[it->second].string() + ", " + std::to_string(m.at("runs").size()) + " runs" +
+          (m.at("complete").get<bool>() ? ", done" : ", INTERRUPTED") + " (" +
+          std::to_string(static_cast<int>(m.at("wall_time_s").get<double>())) + " s)");
+    }
+    if (!missing.empty()) {
+      throw BenchMergeError(std::to_string(missing.size()) + " of " + std::to_string(planned) +
+                            " run(s) missing: " + list_some(missing));
+    }
+
+    // The merged report, in plan order, with each run's folder under out_dir.
+    BenchReport& rep = mb.report;
+    rep.planned = planned;
+    rep.merged_shards = static_cast<int>(manifests.size());
+    for (const auto& m : manifests) {
+      const double w = m.at("wall_time_s").get<double>();
+      rep.wall_time_s += w;
+      rep.longest_shard_s = std::max(rep.longest_shard_s, w);
+    }
+    std::vector<const json*> run_of(planned, nullptr);
+    for (const auto& m : manifests) {
+      for (const auto& r : m.at("runs")) run_of[r.at("index").get<size_t>()] = &r;
+    }
+    for (size_t i = 0; i < planned; ++i) {
+      const json& r = *run_of[i];
+      BenchRun run = plan[i];
+      if (r.at("case").get<std::string>() != run.case_name ||
+          r.at("controller").get<std::string>() != run.controller_name ||
+          r.at("repetition").get<int>() != run.repetition ||
+          r.at("seed").get<uint64_t>() != run.seed) {
+        throw BenchMergeError("run " + std::to_string(i) + " of " +
+                              shard_dirs[static_cast<size_t>(owner[i])].string() + " is " +
+                              run_key(r) + ", the plan has another run there");
+      }
+      RunResult& res = run.result;
+      res.seed = run.seed;
+      res.controller = r.at("plugin").get<std::string>();
+      res.scenario = r.at("scenario").get<std::string>();
+      res.sim_time_s = unhexf(r.at("sim_time_s"));
+      res.wall_time_s = unhexf(r.at("wall_time_s"));
+      res.completed = r.at("completed").get<bool>();
+      res.failed = r.at("failed").get<bool>();
+      res.failure_reason = r.at("reason").get<std::string>();
+      const json& x = r.at("metrics");
+      res.metrics.rms_xte_m = unhexf(x.at("rms_xte_m"));
+      res.metrics.max_xte_m = unhexf(x.at("max_xte_m"));
+      res.metrics.battery_Ah = unhexf(x.at("battery_Ah"));
+      res.metrics.completion_time_s = unhexf(x.at("completion_time_s"));
+      res.metrics.control_effort_Ns = unhexf(x.at("control_effort_Ns"));
+      res.metrics.energy_Wh = unhexf(x.at("energy_Wh"));
+      res.metrics.path_time_s = unhexf(x.at("path_time_s"));
+      for (const auto& v : x.at("saturation_fraction")) {
+        res.metrics.saturation_fraction.push_back(unhexf(v));
+      }
+      res.metrics.collisions = x.at("collisions").get<int>();
+      res.metrics.completed = x.at("completed").get<bool>();
+      const fs::path rel = r.at("run_dir").get<std::string>();
+      if (rel.is_absolute() || rel.lexically_normal().string().rfind("..", 0) == 0) {
+        throw BenchMergeError("run " + run_key(r) + ": run_dir " + rel.string() +
+                              " leaves its shard folder");
+      }
+      copy_run_dir(shard_dirs[static_cast<size_t>(owner[i])] / rel, run.run_dir);
+      rep.failed += res.failed ? 1 : 0;
+      rep.runs.push_back(std::move(run));
+    }
+  } catch (const json::exception& e) {
+    throw BenchMergeError(std::string("malformed shard.json: ") + e.what());
+  }
+  return mb;
+}
+
+}  // namespace usvsim
