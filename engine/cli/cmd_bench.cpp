@@ -269,8 +269,8 @@ int write_slurm_jobs(const usvsim::SuiteSpec& suite, const BenchArgs& a) {
 
 // `bench merge DIR... --out OUT`.
 int run_merge(const MergeArgs& m) {
-  if (m.out.empty()) {
-    std::fprintf(stderr, "bench merge: --out is required\n");
+  if (m.dirs.empty() || m.out.empty()) {
+    std::fprintf(stderr, "bench merge: usage: usvsim bench merge SHARD_DIR... --out OUT\n");
     return 2;
   }
   std::vector<std::filesystem::path> dirs(m.dirs.begin(), m.dirs.end());
@@ -347,8 +347,8 @@ usvsim::cli::CommandRegistrar reg{
       auto m = std::make_shared<MergeArgs>();
       auto* msub = sub->add_subcommand(
           "merge", "Merge the folders of `bench --shard K/N` into the outputs of one run");
-      msub->add_option("DIR", m->dirs, "shard folders")->required();
-      msub->add_option("--out", m->out, "output folder of the merged report")->required();
+      msub->add_option("DIR", m->dirs, "shard folders (required)");
+      msub->add_option("--out", m->out, "output folder of the merged report (required)");
       msub->add_flag("--no-figures", m->no_figures, "skip tools/report.py");
       msub->add_flag("--quiet,-q", m->quiet, "no per-shard progress lines");
 #ifdef USVSIM_HAVE_RENDER

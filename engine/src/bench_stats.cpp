@@ -174,7 +174,7 @@ PairedTest paired_t_test(const std::vector<double>& a, const std::vector<double>
   // Pairs for 80 % power of the two-sided 5 % paired t-test at the observed effect: the
   // smallest n with n >= ((t_{0.975,n-1} + t_{0.80,n-1}) sd / |mean|)^2, the usual t-corrected
   // form of the normal sample-size formula, started from the normal value
-  // ((1.959964 + 0.841621) sd / |mean|)^2 and iterated upward.
+  // ((1.959964 + 0.841621) sd / |mean|)^2 and stepped up one pair at a time.
   if (r.mean_diff == 0.0) {
     r.n_for_power80 = std::numeric_limits<double>::infinity();
   } else {
@@ -184,7 +184,7 @@ PairedTest paired_t_test(const std::vector<double>& a, const std::vector<double>
       const double need = std::pow(
           (student_t_quantile(0.975, n - 1.0) + student_t_quantile(0.8, n - 1.0)) * ratio, 2);
       if (n >= need) break;
-      n = std::max(n + 1.0, std::ceil(need));
+      n += 1.0;  // the correction adds a few pairs: step, do not overshoot
     }
     r.n_for_power80 = n;
   }
