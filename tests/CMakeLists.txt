@@ -55,3 +55,13 @@ add_test(NAME tools.tune_smoke
     ${CMAKE_CURRENT_BINARY_DIR}/tmp/tune_smoke $<TARGET_FILE:usvsim>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.tune_smoke PROPERTIES LABELS integration)
+
+# A real single-node SLURM (tests/cluster/slurm_single_node.sh): munged, slurmctld and slurmd
+# as root on localhost, a 4-shard array of a tiny suite with a dependent merge, compared with
+# the unsharded run. Skipped (exit 77) when not root or slurm-wlm/munge are missing.
+add_test(NAME cluster.slurm_single_node
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_single_node.sh $<TARGET_FILE:usvsim>
+    ${CMAKE_CURRENT_BINARY_DIR}/tmp/cluster
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm_single_node PROPERTIES LABELS cluster SKIP_RETURN_CODE 77
+  TIMEOUT 420 RUN_SERIAL TRUE)
