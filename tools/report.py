@@ -8,7 +8,9 @@ Reads BENCH_DIR/results.csv, BENCH_DIR/summary.csv and the kept per-run telemetr
 BENCH_DIR/figures/{xte,battery,trajectories,z3}.png in the form of the paper's figures:
 bars with min-max error bars per case and controller, trajectories of both controllers
 over the reference path for the calm and the all-disturbances case, and the ADRC
-disturbance estimates z3 over time for the all-disturbances case.
+disturbance estimates z3 over time for the all-disturbances case; and, from
+BENCH_DIR/stats.csv, figures/paired.png: each controller's paired change against the PID
+baseline with its 95 % confidence interval, per case, for RMS XTE and battery.
 Figures can be redrawn at any time without re-running the simulations.
 """
 import csv
@@ -139,6 +141,45 @@ def z3_figure(bench, results, cases, out):
     plt.close(fig)
 
 
+def paired_figure(stats_rows, out):
+    """Change vs the baseline (paired, % of its mean) with 95 % CI bars, per case."""
+    metrics = [("rms_xte_m", "RMS XTE"), ("battery_Ah", "battery")]
+    rows = [r for r in stats_rows if r["baseline"] and r["change_pct"]]
+    cases = list(dict.fromkeys(r["case"] for r in stats_rows))
+    ctrls = list(dict.fromkeys(r["controller"] for r in rows))
+    fig, axes = plt.subplots(1, len(metrics), figsize=(11, 0.6 * len(cases) + 2), squeeze=False)
+    for ax, (metric, label) in zip(axes[0], metrics):
+        for j, c in enumerate(ctrls):
+            for i, case in enumerate(cases):
+                r = next((x for x in rows if x["case"] == case and x["controller"] == c
+                          and x["metric"] == metric), None)
+                if r is None:
+                    continue
+                y = i + (j - (len(ctrls) - 1) / 2) * 0.25
+                m = float(r["change_pct"])
+                if r["change_ci95_lo_pct"]:
+                    lo, hi = float(r["change_ci95_lo_pct"]), float(r["change_ci95_hi_pct"])
+                    ax.errorbar(m, y, xerr=[[m - lo], [hi - m]], fmt="o", capsize=4,
+                                color=COLOURS.get(c), label=c.upper() if i == 0 else None)
+                else:
+                    ax.plot(m, y, "o", color=COLOURS.get(c), label=c.upper() if i == 0 else None)
+                p = r["p_paired_t"]
+                ax.annotate(f"p={float(p):.2g}" if p else "", (m, y), textcoords="offset points",
+                            xytext=(0, 7), ha="center", fontsize=7)
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.set_yticks(np.arange(len(cases)))
+        ax.set_yticklabels(cases)
+        ax.invert_yaxis()
+        ax.set_xlabel(f"{label}: paired change vs {rows[0]['baseline'].upper() if rows else 'PID'}"
+                      " [% of its mean], 95 % CI")
+        ax.grid(axis="x", alpha=0.3)
+        if ctrls:
+            ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__)
@@ -156,6 +197,9 @@ def main():
                "Total battery usage (mean, min-max bars)", os.path.join(figs, "battery.png"))
     trajectories(bench, results, cases, ctrls, os.path.join(figs, "trajectories.png"))
     z3_figure(bench, results, cases, os.path.join(figs, "z3.png"))
+    stats_csv = os.path.join(bench, "stats.csv")
+    if os.path.exists(stats_csv):
+        paired_figure(read_csv(stats_csv), os.path.join(figs, "paired.png"))
     print(f"figures: {figs}")
     return 0
 
