@@ -291,8 +291,15 @@ MergedBench merge_bench_shards(const std::vector<fs::path>& shard_dirs, const fs
           std::to_string(static_cast<int>(m.at("wall_time_s").get<double>())) + " s)");
     }
     if (!missing.empty()) {
+      std::string why;
+      for (const auto& line : mb.progress) {
+        if (line.find(": missing") != std::string::npos ||
+            line.find("INTERRUPTED") != std::string::npos) {
+          why += "; " + line;
+        }
+      }
       throw BenchMergeError(std::to_string(missing.size()) + " of " + std::to_string(planned) +
-                            " run(s) missing: " + list_some(missing));
+                            " run(s) missing: " + list_some(missing) + why);
     }
 
     // The merged report, in plan order, with each run's folder under out_dir.
