@@ -1,5 +1,6 @@
 // Sharded benchmarks: the manifest each shard folder carries (shard.json) and the merge of
 // shard folders into the outputs of one unsharded run.
+#include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -77,6 +78,22 @@ void copy_run_dir(const fs::path& from, const fs::path& to) {
   }
 }
 
+// The bytes of a scenario file and of the `base:` files it inherits from (resolved like the
+// loader: relative to the file that names them), at most 16 levels.
+void add_with_bases(std::ostringstream& s, const fs::path& file, int depth = 0) {
+  const std::string b = file_bytes(file);
+  s << "file " << b.size() << "\n" << b << "\n";
+  if (depth >= 16) return;
+  try {
+    const YAML::Node n = YAML::Load(b);
+    if (n.IsMap() && n["base"] && n["base"].IsScalar()) {
+      add_with_bases(s, file.parent_path() / n["base"].as<std::string>(), depth + 1);
+    }
+  } catch (const YAML::Exception&) {
+    // A malformed file: its bytes are in the identity; its runs fail with the loader's error.
+  }
+}
+
 }  // namespace
 
 std::string suite_identity(const SuiteSpec& suite, const BenchOptions& options) {
@@ -85,8 +102,16 @@ std::string suite_identity(const SuiteSpec& suite, const BenchOptions& options) 
     << "name " << suite.name << "\nseed " << suite.seed << "\nrepetitions " << suite.repetitions
     << "\nduration " << (suite.duration ? hexf(*suite.duration) : "-") << "\n";
   for (const auto& c : suite.cases) {
-    const std::string b = file_bytes(c.scenario);
-    s << "case " << c.name << " " << b.size() << "\n" << b << "\n";
+    s << "case " << c.name << "\n";
+    add_with_bases(s, c.scenario);
+    // The vessel and map the case resolves to (a change there changes every run).
+    try {
+      const ScenarioSpec spec = load_scenario(c.scenario);
+      s << "vessel\n" << file_bytes(spec.vessel) << "\n";
+      if (spec.mission && spec.mission->map) s << "map\n" << file_bytes(*spec.mission->map) << "\n";
+    } catch (const std::exception&) {
+      // An invalid case: its runs fail with the loader's message, the identity has its bytes.
+    }
   }
   for (const auto& c : suite.controllers) {
     const std::string b = file_bytes(c.file);

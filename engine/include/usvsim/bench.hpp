@@ -82,9 +82,9 @@ std::string bench_summary_table(const BenchReport& report);
 
 // Identity of a resolved suite: a hex FNV-1a 64 hash of the usvsim version, the suite's name,
 // seed, repetitions and duration, each case's and controller's name with the bytes of its
-// scenario / controller file, and the options that change the plan or the runs (repeats,
-// filter, duration). Paths are left out, so the same suite checked out elsewhere has the
-// same identity.
+// scenario file (and the `base:` files it inherits, its vessel and map) / controller file,
+// and the options that change the plan or the runs (repeats, filter, duration). Paths are
+// left out, so the same suite checked out elsewhere has the same identity.
 std::string suite_identity(const SuiteSpec& suite, const BenchOptions& options);
 
 // Writes DIR/shard.json for a (sharded or not) run: format, usvsim version, suite identity
