@@ -307,3 +307,22 @@ TEST(CliRanges, RenderVerifyPathRefuseBadValues) {
 }
 
 }  // namespace
+
+// One exit-code convention for every command: 0 ok (and --help), 2 for bad input, whether the
+// scenario is bad or the command line is (CLI11's own parse-error codes, 105/106/109, are
+// mapped to 2), 1 only for a run that failed.
+TEST(ExitCodes, CommandLineErrorsAreBadInputInEveryCommand) {
+  const auto dir = tmp("exit_codes");
+  const auto log = dir / "log.txt";
+  const std::string calm = (kSrc / "scenarios/paper/calm.yaml").string();
+  const std::string suite = (kSrc / "scenarios/paper/suite.yaml").string();
+  EXPECT_EQ(usvsim("--help", log), 0);
+  EXPECT_EQ(usvsim("run --help", log), 0);
+  for (const std::string& args : std::vector<std::string>{
+           "no-such-command", "run", "run " + calm + " --no-such-option",
+           "run " + calm + " --duration abc", "validate", "bench " + suite + " --shards abc",
+           "bench " + suite + " --jobs x", "render " + calm + " --fps abc",
+           "render " + calm + " --overlay fancy", "verify --no-such-option",
+           "path " + calm + " --no-such-option", "plugins --bogus"})
+    EXPECT_EQ(usvsim(args, log), 2) << args << "\n" << slurp(log);
+}
