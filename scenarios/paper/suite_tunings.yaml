@@ -1,7 +1,7 @@
 # The tuning variants of docs/TUNING.md side by side on the two cases they were tuned on:
 # J = RMS XTE + 0.01 m/Ah x motor Ah (adrc, pid: the main suite's controllers), XTE only
-# (lambda = 0: *_xte), and tuned with the delay compensator off (*_nodc). Changes are
-# against `pid`.
+# (lambda = 0: *_xte), tuned with the delay compensator off (*_nodc), and ADRC as tuned before
+# the stern-saturation constraint (adrc_unconstrained). Changes are against `pid`.
 #   build/bin/usvsim bench scenarios/paper/suite_tunings.yaml --out bench-tunings
 name: paper-tunings
 repetitions: 5
@@ -16,3 +16,4 @@ controllers:
   - {name: pid_xte, file: controllers/pid_xte.yaml}
   - {name: adrc_nodc, file: controllers/adrc_nodc.yaml}
   - {name: pid_nodc, file: controllers/pid_nodc.yaml}
+  - {name: adrc_unconstrained, file: controllers/adrc_unconstrained.yaml}
