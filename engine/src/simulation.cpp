@@ -115,7 +115,8 @@ struct Simulation::Impl {
         opt(o),
         current(model->current),
         wind(model->wind, hydro::stream_seed(model->spec.seed, "gusts")),
-        sensors(model->spec.sensors, hydro::stream_seed(model->spec.seed, "sensors")),
+        sensors(model->spec.sensors, hydro::stream_seed(model->spec.seed, "sensors"),
+                model->spec.simulation.controller_period),
         metrics(model->vessel.thrusters.size()),
         capsize(model->vessel.capsize) {
     const ScenarioSpec& spec = model->spec;

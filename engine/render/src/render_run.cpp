@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -85,14 +86,27 @@ RenderRunResult render_run(std::shared_ptr<const Model> model, const RenderRunOp
     sim.advance_to(static_cast<double>(k) * dt_frame);  // the track before the first frame
     const VesselPose p = pose_now();
     track.emplace_back(p.p_NB.x(), p.p_NB.y());
+    if (ro.charts) {  // and the charts' history
+      const Snapshot& s = sim.snapshot();
+      FrameInput in;
+      in.t = sim.time();
+      in.pose = p;
+      if (sim.time() > 0.0) in.thrust = s.thrust;
+      if (s.has_path) in.hud.cross_track_error = s.xte;
+      renderer.record(in);
+    }
   }
 
   RenderRunResult res;
   res.context = renderer.context().description();
   const auto wall0 = std::chrono::steady_clock::now();
-  for (long k = 0;; ++k) {
+  // A clip of duration D at f frames/s has N = round(D f) frames, frame k at start + k/f, so
+  // the container lasts exactly N/f (as every video tool counts it); without a duration the
+  // frames run to the end of the simulation. A clip shorter than one frame still has one.
+  const long n_frames = opts.duration ? std::max(1L, std::lround(*opts.duration * opts.fps))
+                                      : std::numeric_limits<long>::max();
+  for (long k = 0; k < n_frames; ++k) {
     const double rel = static_cast<double>(k) * dt_frame;
-    if (opts.duration && rel > *opts.duration + 1e-9) break;
     const double t = opts.start + rel;
     sim.advance_to(t);
     if (sim.done() && sim.time() < t - 0.5 * dt_frame) break;  // the run ended before t
