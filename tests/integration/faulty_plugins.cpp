@@ -23,23 +23,6 @@ namespace {
 
 using namespace usvsim_test;
 
-// Every line complete (ends with '\n') with as many fields as the header; returns the
-// number of data rows, or -1 when malformed.
-int wellformed_rows(const fs::path& csv) {
-  const std::string s = slurp(csv);
-  if (s.empty() || s.back() != '\n') return -1;
-  std::istringstream in(s);
-  std::string line;
-  std::getline(in, line);
-  const auto fields = std::count(line.begin(), line.end(), ',');
-  int rows = 0;
-  while (std::getline(in, line)) {
-    if (std::count(line.begin(), line.end(), ',') != fields) return -1;
-    ++rows;
-  }
-  return rows;
-}
-
 fs::path scenario_with(const fs::path& dir, const std::string& plugin) {
   const fs::path f = dir / (plugin + ".yaml");
   std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()

@@ -45,22 +45,6 @@ fs::path listing_scenario(const fs::path& dir, double cg_y, const std::string& c
   return f;
 }
 
-// Data rows of a CSV whose lines all have as many fields as the header (no quoted fields).
-int wellformed_rows(const fs::path& csv) {
-  const std::string s = slurp(csv);
-  if (s.empty() || s.back() != '\n') return -1;
-  std::istringstream in(s);
-  std::string line;
-  std::getline(in, line);
-  const auto fields = std::count(line.begin(), line.end(), ',');
-  int rows = 0;
-  while (std::getline(in, line)) {
-    if (std::count(line.begin(), line.end(), ',') != fields) return -1;
-    ++rows;
-  }
-  return rows;
-}
-
 // ---- capsize
 
 // CG 0.3 m off the centreline: the V2500 floats at about 55 deg of heel. With a capsize limit

@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,6 +46,23 @@ inline int usvsim(const std::string& args, const fs::path& log) {
                           " 2>&1";
   const int st = std::system(cmd.c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+// Every line of a CSV complete (ends with '\n') with as many fields as the header (no quoted
+// fields); the number of data rows, or -1 when malformed.
+inline int wellformed_rows(const fs::path& csv) {
+  const std::string s = slurp(csv);
+  if (s.empty() || s.back() != '\n') return -1;
+  std::istringstream in(s);
+  std::string line;
+  std::getline(in, line);
+  const auto fields = std::count(line.begin(), line.end(), ',');
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (std::count(line.begin(), line.end(), ',') != fields) return -1;
+    ++rows;
+  }
+  return rows;
 }
 
 }  // namespace usvsim_test
