@@ -250,6 +250,9 @@ void probe_in_child(const fs::path& p, PluginInfo& info) {
   }
   if (pid == 0) {
     ::close(fds[0]);
+    // The library dies of its own signal, so the parent names the real cause (a sanitizer's
+    // handler, inherited from the parent, would turn a SIGSEGV into its own abort).
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
     std::string msg;
     try {
       Library lib;
