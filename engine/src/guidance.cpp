@@ -94,41 +94,7 @@ class LookAhead {
     const double L1 = std::max(l1_distance(params_, V), std::abs(tp.xte) / sin_max_intercept_);
     out.l1_distance = L1;
 
-    // Reference point: first s ahead of the closest point with |P(s) - p| = L1 (march, then
-    // bisect). At the closest point the distance is |xte| < L1, so a crossing lies ahead; the
-    // straight extension beyond the path end guarantees one.
-    const auto dist2 = [&](double s) {
-      const Pose2N p = path_->pose_at(s);
-      const double dx = p.x - in.x_N;
-      const double dy = p.y - in.y_N;
-      return dx * dx + dy * dy;
-    };
-    const double L1sq = L1 * L1;
-    const double h = L1 / 4.0;
-    double s_lo = tp.s;
-    double s_hi = tp.s;
-    bool bracketed = false;
-    for (int i = 0; i < 64; ++i) {
-      s_hi = s_lo + h;
-      if (dist2(s_hi) >= L1sq) {
-        bracketed = true;
-        break;
-      }
-      s_lo = s_hi;
-    }
-    if (bracketed) {
-      for (int i = 0; i < 48 && s_hi - s_lo > 1e-7; ++i) {
-        const double mid = 0.5 * (s_lo + s_hi);
-        if (dist2(mid) >= L1sq) {
-          s_hi = mid;
-        } else {
-          s_lo = mid;
-        }
-      }
-    }
-    const Pose2N ref = path_->pose_at(s_hi);
-    out.ref_point = {ref.x, ref.y};
-    out.ref_s = s_hi;
+    const Pose2N ref = reference_point(in, tp, L1, out);
     bearing = std::atan2(ref.y - in.y_N, ref.x - in.x_N);
     out.eta = wrap_pi(bearing - chi);
 
@@ -145,6 +111,65 @@ class LookAhead {
   [[nodiscard]] double mission_speed() const { return mission_speed_; }
 
  private:
+  // The tracker's rule for advancing (path.hpp): it follows the vessel onto a later segment j
+  // only across the end normal of every segment from its current one, k, to j - 1. A point of
+  // the path that fails this is one the vessel can be steered to without the tracker ever
+  // getting there: a route that folds back, seen from far off.
+  [[nodiscard]] bool reachable(const Pose2N& p, double s, std::size_t k) const {
+    const auto& segs = path_->segments();
+    if (segs.empty()) return true;
+    const std::size_t j = s >= path_->length() ? segs.size() - 1 : path_->segment_index_at(s);
+    for (std::size_t i = k; i < j; ++i) {
+      const Pose2N& e = segs[i].end;
+      if ((p.x - e.x) * std::cos(e.psi) + (p.y - e.y) * std::sin(e.psi) < 0.0) return false;
+    }
+    return true;
+  }
+
+  // Reference point: the first s ahead of the closest point with |P(s) - p| = L1 (march, then
+  // bisect), among the points the tracker can reach (reachable(); guidance.hpp, "fold rule").
+  // At the closest point the distance is |xte| < L1, so a crossing lies ahead; the straight
+  // extension beyond the path end guarantees one. Where the route folds back inside the L1
+  // circle, the search stops at the first point the tracker cannot reach instead, closer than
+  // L1: the vessel is steered back to the route ahead of its progress, not onto a later leg.
+  Pose2N reference_point(const GuidanceInput& in, const TrackPoint& tp, double L1,
+                         GuidanceOutput& out) const {
+    const double L1sq = L1 * L1;
+    const auto stop = [&](double s) {
+      const Pose2N p = path_->pose_at(s);
+      const double dx = p.x - in.x_N;
+      const double dy = p.y - in.y_N;
+      return dx * dx + dy * dy >= L1sq || !reachable(p, s, tp.segment);
+    };
+    const double h = L1 / 4.0;
+    double s_lo = tp.s;
+    double s_hi = tp.s;
+    bool bracketed = false;
+    for (int i = 0; i < 64; ++i) {
+      s_hi = s_lo + h;
+      if (stop(s_hi)) {
+        bracketed = true;
+        break;
+      }
+      s_lo = s_hi;
+    }
+    if (bracketed) {
+      for (int i = 0; i < 48 && s_hi - s_lo > 1e-7; ++i) {
+        const double mid = 0.5 * (s_lo + s_hi);
+        if (stop(mid)) {
+          s_hi = mid;
+        } else {
+          s_lo = mid;
+        }
+      }
+    }
+    const Pose2N ref = path_->pose_at(s_hi);
+    out.ref_point = {ref.x, ref.y};
+    out.ref_s = s_hi;
+    out.ref_held = !reachable(ref, s_hi, tp.segment);
+    return ref;
+  }
+
   const Path* path_;
   double mission_speed_;
   GuidanceParams params_;

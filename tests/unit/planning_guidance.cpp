@@ -2,39 +2,18 @@
 // intercept limit; l1: convergence from an offset with the damping ratio and period that the
 // period/damping rule predicts, steady circle following at radius R, zero steady cross-track
 // error in a beam current with heading - course = asin(Vc / U); pursuit: the documented
-// offset in a beam current; corner slow-down; no allocation per update.
+// offset in a beam current; corner slow-down; coming back after being thrown off near a fold
+// of the route (the fold rule); no allocation per update.
 #include "usvsim/guidance.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <utility>
 #include <vector>
+#include "support/alloc_counter.hpp"
 #include "usvsim/hydro/units.hpp"
-
-// Global allocation counter (active only while `g_count` is set) to assert that update()
-// allocates nothing, as the per-step hot path must not (DESIGN.md section 8).
-namespace {
-std::atomic<bool> g_count{false};
-std::atomic<long> g_allocs{0};
-}  // namespace
-
-// The replacement pairs malloc with free consistently; GCC's -Wmismatched-new-delete cannot
-// see that through the replaced operators (it fires at -O1, as in the sanitizer build).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace {
 
@@ -389,9 +368,10 @@ TEST(Guidance, TracksAFilletedZigZagRoute) {
     sim.tau_psi = 1.0;
     sim.psi = kPi / 2;
     double sum2 = 0.0, max_abs = 0.0;
-    int n = 0;
+    int n = 0, held = 0;
     for (int i = 0; i < 20000 && !g->last().track.finished; ++i) {
       const auto& out = g->update(sim.input());
+      held += out.ref_held ? 1 : 0;
       sum2 += out.track.xte * out.track.xte;
       max_abs = std::max(max_abs, std::abs(out.track.xte));
       ++n;
@@ -401,6 +381,61 @@ TEST(Guidance, TracksAFilletedZigZagRoute) {
     const double rms = std::sqrt(sum2 / n);
     EXPECT_LT(rms, 1.0) << usvsim::to_string(k) << " max " << max_abs;
     EXPECT_LT(max_abs, 5.0) << usvsim::to_string(k);
+    EXPECT_EQ(held, 0) << usvsim::to_string(k) << ": the fold rule acts only far off the path";
+  }
+}
+
+// The paper's Derde Haven route folds back at waypoint 4: legs 4, 5 and 6 form a Z, legs 4
+// and 6 65 m apart. A vessel thrown far off leg 4 towards the fold (a broach in sea state 4
+// does this, docs/TUNING.md) gets L1_eff = |xte| / sin 45 deg so large that the first point of
+// the path at that distance lies on leg 6, across the fold, while the tracker, which moves only
+// across end normals, stays on leg 4. Guidance must bring the vessel back to the route where
+// its progress is and let it finish, not steer it along leg 6 and past the path end.
+TEST(Guidance, ComesBackToTheRouteAfterBeingThrownOffNearAFold) {
+  const double R = usvsim::auto_turning_radius(1.4);
+  const auto rp = usvsim::build_route_path(
+      {{125, 40}, {30, 40}, {30, 300}, {120, 300}, {120, 170}, {55, 245}, {55, 70}}, R);
+  constexpr std::size_t kLeg4 = 6;  // segments: line, arc, line, arc, line, arc, leg 4, ...
+  for (auto k : {GuidanceLawKind::l1, GuidanceLawKind::pursuit}) {
+    auto g = usvsim::make_guidance(rp.path, 1.4, law(k));
+    Sim sim;
+    sim.tau_psi = 1.0;
+    sim.x = 125;
+    sim.y = 40;
+    sim.psi = kPi;
+    for (int i = 0; i < 20000; ++i) {
+      const auto& out = g->update(sim.input());
+      if (out.track.segment == kLeg4 && sim.y < 269.0) break;
+      sim.step(out);
+    }
+    ASSERT_EQ(g->last().track.segment, kLeg4) << usvsim::to_string(k);
+    // Thrown over 35 s to 47 m south of leg 4, at leg 5's end, where SS4 seed 1 of adrc_prefilter
+    // was at t = 500 s.
+    const double x0 = sim.x, y0 = sim.y;
+    constexpr int kThrow = 700;
+    for (int j = 1; j <= kThrow; ++j) {
+      sim.x = x0 + (73.0 - x0) * j / kThrow;
+      sim.y = y0 + (226.0 - y0) * j / kThrow;
+      (void)g->update(sim.input());
+    }
+    ASSERT_EQ(g->last().track.segment, kLeg4) << usvsim::to_string(k);
+    ASSERT_NEAR(g->last().track.xte, -47.0, 1.0) << usvsim::to_string(k);
+    // Back on the route within a few hundred metres and then through to its end: the leg
+    // lengths left are 30 + 19 + 57 + 19 + 154 m, ~280 m or 200 s at 1.4 m/s; 600 s is ample.
+    double max_late_xte = 0.0;
+    int steps = 0, held = 0;
+    for (; steps < 12000 && !g->last().track.finished; ++steps) {
+      const auto& out = g->update(sim.input());
+      held += out.ref_held ? 1 : 0;
+      if (out.track.segment > kLeg4 + 2)
+        max_late_xte = std::max(max_late_xte, std::abs(out.track.xte));
+      sim.step(out);
+    }
+    EXPECT_TRUE(g->last().track.finished) << usvsim::to_string(k) << " at (" << sim.x << ", "
+                                          << sim.y << "), s " << g->last().track.s;
+    // Once on leg 6 it follows it as on any leg (the zig-zag test's bound).
+    EXPECT_LT(max_late_xte, 5.0) << usvsim::to_string(k);
+    EXPECT_GT(held, 0) << usvsim::to_string(k) << ": the fold rule was what brought it back";
   }
 }
 
@@ -412,11 +447,9 @@ TEST(Guidance, UpdateDoesNotAllocate) {
     sim.psi = kPi / 2;
     sim.c_E = 0.2;
     g->update(sim.input());
-    g_allocs = 0;
-    g_count = true;
+    const long before = g_allocs.load();
     for (int i = 0; i < 5000; ++i) sim.step(g->update(sim.input()));
-    g_count = false;
-    EXPECT_EQ(g_allocs.load(), 0) << usvsim::to_string(k);
+    EXPECT_EQ(g_allocs.load() - before, 0) << usvsim::to_string(k);
   }
 }
 

@@ -26,7 +26,19 @@
 //            no more than max_intercept instead of heading straight at the path),
 //   P_ref  = the first point ahead of the closest point on the path (progress from
 //            PathTracker) at Euclidean distance L1_eff from the vessel (Park et al., Fig. 1;
-//            beyond the path end the path is extended straight),
+//            beyond the path end the path is extended straight), among the points the
+//            tracker can reach ("fold rule"): a point on a later segment counts only if it
+//            lies beyond the end normal of every segment from the tracker's current one to it,
+//            which is how the tracker advances. Otherwise P_ref is the first point that does
+//            not, closer than L1_eff. Near the path every point up to the crossing is
+//            reachable and the rule does nothing (the paper's calm and current runs are
+//            bit-identical with and without it). It acts when the route folds back inside the
+//            L1_eff circle: a vessel thrown far off a leg near a hairpin, where the first
+//            crossing is on a later leg that the tracker cannot follow the vessel to and a
+//            vessel steered there never comes back (docs/TUNING.md, "Why adrc_prefilter left
+//            the route"), and, more mildly, a vessel a few metres off before a corner sharper
+//            than 90 degrees, whose outgoing leg starts behind the incoming leg's end normal;
+//            with the rule the vessel returns to the route ahead of its progress,
 //   eta    = angle from the course chi to the line of sight to P_ref (+ = P_ref to starboard),
 //   beta_m = wrap(chi - psi), the measured drift (crab) angle: the direction of the velocity
 //            over ground in the body frame, atan2(v_B, u_B); beta = a first-order low-pass of
@@ -129,6 +141,7 @@ struct GuidanceOutput {
   double ground_speed = 0.0;         // m/s
   Vec2N ref_point;                   // the L1 reference point
   double ref_s = 0.0;                // m, its arc length on the (extended) path
+  bool ref_held = false;             // the fold rule held the reference point short of L1_eff
   double lookahead_curvature = 0.0;  // 1/m, kappa_max used for u_ref
   TrackPoint track;                  // xte, along-track s, path heading, curvature, finished
 };
