@@ -14,7 +14,7 @@ set(USVSIM_LAYER_config_HEADERS diagnostic yaml_reader scenario vessel_asset map
 set(USVSIM_LAYER_planning_SOURCES path dubins guidance mission clearance)
 set(USVSIM_LAYER_planning_HEADERS path dubins guidance mission clearance)
 set(USVSIM_LAYER_sim_SOURCES model simulation simulation_io physics_world sensors allocation plugin_host
-  plugin_probe isolation result_wire metrics telemetry)
+  plugin_probe plugin_config isolation result_wire metrics telemetry)
 set(USVSIM_LAYER_sim_HEADERS model simulation sim_state physics_world sensors allocation plugin_host isolation
   controller metrics telemetry)
 set(USVSIM_LAYER_analysis_SOURCES verify bench bench_report bench_shard bench_stats)

@@ -29,52 +29,34 @@
 // update uses the newest measurement and that control, then the control law uses the fresh
 // estimates.
 //
-// Configuration (the scenario's controller.config map; every key optional):
+// Configuration (the scenario's controller.config map; every key optional). The keys with a
+// constant default, their defaults, units and meaning are the key table kAdrcKeys
+// (controllers/blocks/include/usvsim/blocks/adrc_keys.hpp), which the plugin exports (ABI 1.4)
+// and reads its defaults from; `usvsim plugins --config adrc` prints it:
+//
+//  realised_forces, prefilter, prefilter_lag_comp                             (flags)
+//  surge.   enabled, kp, wo, r0, delta, b0_scale, wf
+//  heading. enabled, wo, r1, h1, c, r0, delta, b0_scale, wf
+//  lateral. enabled, wo, r1, h1, c, r0, delta, b0_scale, wf
+//
+// Keys whose default is derived at run time (not in the table):
 //
 //  key             default                 unit         meaning
 //  --------------  ----------------------  -----------  -----------------------------------
-//  realised_forces true                    -            ESOs use the host's realised forces
-//  surge.enabled   true                    -            false: Fx = 0
-//  surge.r0        0.3                     m/s^3        TD: rate limit of du_ref/dt changes
 //  surge.h0        controller period       s            TD filter factor
-//  surge.wo        4.0                     rad/s        ESO bandwidth (both poles at -wo)
 //  surge.beta1     2 wo                    1/s          ESO gain (overrides wo)
 //  surge.beta2     wo^2 delta^(1-0.5)      (m/s)^.5/s^2 ESO gain (overrides wo)
-//  surge.delta     0.05                    m/s          fal linear zone
 //  surge.b0        1 / (m + A11)           1/kg         control gain (rigid + added mass)
-//  surge.b0_scale  1.0                     -            multiplies b0 (the tuning searches it)
-//  surge.kp        1.0                     1/s          speed-loop bandwidth
-//  heading.enabled true                    -            false: Mz = 0
-//  heading.r0      0.2                     rad/s^2      TD: acceleration limit of the profile
 //  heading.h0      controller period       s            TD filter factor
-//  heading.wo      3.0                     rad/s        ESO bandwidth (three poles at -wo)
 //  heading.beta1   3 wo                    1/s          ESO gains (override wo)
 //  heading.beta2   3 wo^2 delta^0.5        rad^.5/s^2
 //  heading.beta3   wo^3 delta^0.75         rad^.75/s^3
-//  heading.delta   0.05                    rad          fal linear zone
 //  heading.b0      1 / (I_zz + A66)        1/(kg m^2)   control gain (rigid + added inertia)
-//  heading.b0_scale 1.0                    -            multiplies b0
-//  heading.c       1.0                     -            NLSEF damping factor
-//  heading.r1      0.3                     rad/s^2      NLSEF acceleration bound
-//  heading.h1      1.5                     s            NLSEF precision factor (~1/bandwidth)
-//  lateral.enabled true                    -            false: Fy = 0
-//  lateral.r0      0.05                    m/s^2        TD acceleration limit
 //  lateral.h0      controller period       s            TD filter factor
-//  lateral.wo      2.0                     rad/s        ESO bandwidth
 //  lateral.beta1   3 wo                    1/s          ESO gains (override wo)
 //  lateral.beta2   3 wo^2 delta^0.5        m^.5/s^2
 //  lateral.beta3   wo^3 delta^0.75         m^.75/s^3
-//  lateral.delta   0.05                    m            fal linear zone
 //  lateral.b0      1 / (m + A22)           1/kg         control gain (rigid + added mass)
-//  lateral.b0_scale 1.0                    -            multiplies b0
-//  lateral.c       1.0                     -            NLSEF damping factor
-//  lateral.r1      0.05                    m/s^2        NLSEF acceleration bound
-//  lateral.h1      2.5                     s            NLSEF precision factor
-//  prefilter       false                   -            measurement prefilter on every ESO
-//  prefilter_lag_comp true                 -            with it: its lag compensated (below)
-//  surge.wf        10                      rad/s        prefilter bandwidth (with prefilter)
-//  heading.wf      10                      rad/s        same for heading
-//  lateral.wf      10                      rad/s        same for lateral
 //
 // The measurement prefilter (prefilter: true; off by default, and with it off every output is
 // bit for bit what it was before the option existed) is the structural answer to the ESO's
@@ -92,9 +74,7 @@
 // constants the host passes (V2500: 180 kg, 76.05 kg m^2; strip theory 24.4 kg, 110.6 kg,
 // 49.9 kg m^2, so the default b0 are 4.89e-3, 7.92e-3 and 3.44e-3). A 1.0 host passes no
 // added masses; the b0 then assume 10 % (surge), 80 % (sway, slender body rho pi T^2 L) and
-// 50 % (yaw) of the rigid-body values. The default gains were chosen from the
-// vessel's size and thruster limits (bandwidths well inside the 0.5 s stern / 0.25 s bow
-// thruster lags and the force limits), not tuned on the full simulator.
+// 50 % (yaw) of the rigid-body values.
 //
 // Diagnostics: surge.v1, surge.z1, surge.z2, heading.v1, heading.z1, heading.z2,
 // heading.z3, lateral.v1, lateral.z1, lateral.z2, lateral.z3, lateral.f_path (the loop's
@@ -113,8 +93,12 @@ class AdrcController {
  public:
   explicit AdrcController(std::string_view config_yaml) {
     usvsim::blocks::Config cfg = usvsim::blocks::Config::parse(config_yaml);
-    loops_.read(cfg);
+    loops_.read(cfg, config_keys());
     cfg.finish();
+  }
+  // ABI 1.4: the keys with a constant default (adrc_keys.hpp).
+  static constexpr usvsim::blocks::KeyTable config_keys() {
+    return usvsim::blocks::KeyTable(usvsim::blocks::kAdrcKeys);
   }
   void reset(uint64_t /*seed: the controller is deterministic*/) { loops_.reset(); }
   void step(const usvsim_controller_input& in, usvsim_controller_output& out) {

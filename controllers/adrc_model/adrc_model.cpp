@@ -28,22 +28,16 @@
 // (M^-1)_32: b0 "from the real geometry". The loops' b0 = b0m * b0_scale (as in adrc).
 //
 // Configuration: every key of adrc (same defaults, see controllers/adrc/adrc.cpp) and
+// kModelKeys below (the plugin's key table, ABI 1.4, is adrc's followed by these;
+// `usvsim plugins --config adrc_model` prints it):
 //
-//  key             default  unit  meaning
-//  --------------  -------  ----  ---------------------------------------------------------
-//  model           true     -     use the host's 3-DOF model for f0 and b0; false: f0 = 0 and
-//                                 adrc's b0 (with all k_ff = 1 and ff_tau = 0 this is plain
-//                                 adrc, bit for bit)
-//  surge.model     true     -     false: f0 = 0 in this channel (b0 still from the model)
-//  heading.model   true     -     same for heading
-//  lateral.model   true     -     same for lateral
-//  surge.k_ff      1.0      -     in [0, 1]: fraction of the surge disturbance estimate z2 fed
-//                                 forward
-//  heading.k_ff    1.0      -     in [0, 1]: same for heading z3
-//  lateral.k_ff    1.0      -     in [0, 1]: same for lateral z3
-//  surge.ff_tau    0        s     >= 0: low-pass time constant on z2 before the feedforward
-//  heading.ff_tau  0        s     >= 0: same for heading
-//  lateral.ff_tau  0        s     >= 0: same for lateral
+//  model                        use the host's 3-DOF model for f0 and b0; false: f0 = 0 and
+//                               adrc's b0 (with all k_ff = 1 and ff_tau = 0 this is plain adrc,
+//                               bit for bit)
+//  surge/heading/lateral.model  false: f0 = 0 in this channel (b0 still from the model)
+//  surge/heading/lateral.k_ff   in [0, 1]: fraction of the channel's disturbance estimate (surge
+//                               z2, heading and lateral z3) fed forward
+//  surge/heading/lateral.ff_tau >= 0 s: low-pass time constant on it before the feedforward
 //
 // With model: true the host must pass the model and the realised forces (ABI >= 1.2 and a
 // vessel asset with a reference_model); otherwise the first step fails with a message.
@@ -51,6 +45,7 @@
 // Diagnostics: those of adrc (surge.z2, heading.z3, lateral.z3 are the disturbance
 // estimates) and surge.f0, heading.f0, lateral.f0 (the known accelerations).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string_view>
@@ -63,23 +58,47 @@ namespace {
 using usvsim::blocks::Bounds;
 using usvsim::blocks::Config;
 
+using usvsim::blocks::flag_key;
+using usvsim::blocks::number_key;
+
+// The keys of this plugin beyond adrc's (see the file comment).
+inline constexpr std::array kModelKeys = {
+    flag_key("model", true, "use the host's 3-DOF model for f0 and b0"),
+    flag_key("surge.model", true, "false: f0 = 0 in this channel"),
+    flag_key("heading.model", true, "false: f0 = 0 in this channel"),
+    flag_key("lateral.model", true, "false: f0 = 0 in this channel"),
+    number_key("surge.k_ff", 1.0, "-", "in [0, 1]: fraction of z2 fed forward"),
+    number_key("heading.k_ff", 1.0, "-", "in [0, 1]: fraction of z3 fed forward"),
+    number_key("lateral.k_ff", 1.0, "-", "in [0, 1]: fraction of z3 fed forward"),
+    number_key("surge.ff_tau", 0.0, "s", "low-pass time constant on z2 before the feedforward"),
+    number_key("heading.ff_tau", 0.0, "s", "low-pass time constant on z3 before the feedforward"),
+    number_key("lateral.ff_tau", 0.0, "s", "low-pass time constant on z3 before the feedforward"),
+};
+inline constexpr auto kAdrcModelKeys =
+    usvsim::blocks::concat_keys(usvsim::blocks::kAdrcKeys, kModelKeys);
+
 class AdrcModelController {
  public:
   explicit AdrcModelController(std::string_view config_yaml) {
     Config cfg = Config::parse(config_yaml);
-    loops_.read(cfg);
-    use_model_ = cfg.flag("model", use_model_);
-    model_ch_[0] = cfg.flag("surge.model", true);
-    model_ch_[1] = cfg.flag("heading.model", true);
-    model_ch_[2] = cfg.flag("lateral.model", true);
+    const usvsim::blocks::KeyTable keys = config_keys();
+    loops_.read(cfg, keys);
+    use_model_ = keys.flag(cfg, "model");
+    model_ch_[0] = keys.flag(cfg, "surge.model");
+    model_ch_[1] = keys.flag(cfg, "heading.model");
+    model_ch_[2] = keys.flag(cfg, "lateral.model");
     const Bounds unit = Bounds::closed(0.0, 1.0);
-    ff_.surge.k_ff = cfg.number("surge.k_ff", 1.0, unit);
-    ff_.heading.k_ff = cfg.number("heading.k_ff", 1.0, unit);
-    ff_.lateral.k_ff = cfg.number("lateral.k_ff", 1.0, unit);
-    loops_.set_disturbance_filters(cfg.number("surge.ff_tau", 0.0, Bounds::non_negative()),
-                                   cfg.number("heading.ff_tau", 0.0, Bounds::non_negative()),
-                                   cfg.number("lateral.ff_tau", 0.0, Bounds::non_negative()));
+    ff_.surge.k_ff = keys.number(cfg, "surge.k_ff", unit);
+    ff_.heading.k_ff = keys.number(cfg, "heading.k_ff", unit);
+    ff_.lateral.k_ff = keys.number(cfg, "lateral.k_ff", unit);
+    loops_.set_disturbance_filters(keys.number(cfg, "surge.ff_tau", Bounds::non_negative()),
+                                   keys.number(cfg, "heading.ff_tau", Bounds::non_negative()),
+                                   keys.number(cfg, "lateral.ff_tau", Bounds::non_negative()));
     cfg.finish();
+  }
+  // ABI 1.4: adrc's keys, then kModelKeys.
+  static constexpr usvsim::blocks::KeyTable config_keys() {
+    return usvsim::blocks::KeyTable(kAdrcModelKeys);
   }
 
   void reset(uint64_t /*seed: deterministic*/) { loops_.reset(); }

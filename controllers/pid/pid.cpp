@@ -15,28 +15,10 @@
 //   I: forward Euler with back-calculation anti-windup (tracking time constant tt):
 //        I_{k+1} = I_k + h (ki e + (u - (P + I + D)) / tt).
 //
-// Configuration (the scenario's controller.config map; every key optional):
-//
-//  key              default  unit          meaning
-//  ---------------  -------  ------------  ---------------------------------------------
-//  surge.enabled    true     -             false: Fx = 0
-//  surge.kp         200      N/(m/s)       proportional gain
-//  surge.ki         50       N/m           integral gain
-//  surge.kd         0        N/(m/s^2)     derivative gain
-//  surge.tf         0.2      s             derivative filter time constant
-//  surge.tt         2.0      s             anti-windup tracking time constant
-//  heading.enabled  true     -             false: Mz = 0
-//  heading.kp       70       N m/rad
-//  heading.ki       8        N m/(rad s)
-//  heading.kd       180      N m s/rad
-//  heading.tf       0.2      s
-//  heading.tt       3.0      s
-//  lateral.enabled  true     -             false: Fy = 0
-//  lateral.kp       30       N/m
-//  lateral.ki       2        N/(m s)
-//  lateral.kd       200      N s/m
-//  lateral.tf       0.3      s
-//  lateral.tt       5.0      s
+// Configuration (the scenario's controller.config map; every key optional): kPidKeys below,
+// which the plugin exports (ABI 1.4) and reads its defaults from (`usvsim plugins --config
+// pid` prints it): per channel surge, heading, lateral the keys enabled, kp, ki, kd, tf
+// (derivative filter time constant) and tt (anti-windup tracking time constant).
 //
 // The defaults put each loop at about the bandwidth of the matching "adrc" default loop
 // (surge ~1 rad/s with the 200 kg effective mass, heading ~0.67 rad/s with ~150 kg m^2,
@@ -45,6 +27,7 @@
 //
 // Diagnostics: surge.e, surge.i, heading.e, heading.i, lateral.e, lateral.i,
 // lateral.f_path.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -58,17 +41,41 @@ namespace {
 using usvsim::blocks::Bounds;
 using usvsim::blocks::Config;
 
+// The keys and their defaults, in the order tools/tune.py searches them (heading, lateral,
+// surge; P, D, I, then the filter and anti-windup time constants).
+inline constexpr std::array kPidKeys = {
+    usvsim::blocks::flag_key("heading.enabled", true, "false: Mz = 0"),
+    usvsim::blocks::number_key("heading.kp", 70.0, "N m/rad", "proportional gain"),
+    usvsim::blocks::number_key("heading.kd", 180.0, "N m s/rad", "derivative gain"),
+    usvsim::blocks::number_key("heading.ki", 8.0, "N m/(rad s)", "integral gain"),
+    usvsim::blocks::number_key("heading.tf", 0.2, "s", "derivative filter time constant"),
+    usvsim::blocks::number_key("heading.tt", 3.0, "s", "anti-windup tracking time constant"),
+    usvsim::blocks::flag_key("lateral.enabled", true, "false: Fy = 0"),
+    usvsim::blocks::number_key("lateral.kp", 30.0, "N/m", "proportional gain"),
+    usvsim::blocks::number_key("lateral.kd", 200.0, "N s/m", "derivative gain"),
+    usvsim::blocks::number_key("lateral.ki", 2.0, "N/(m s)", "integral gain"),
+    usvsim::blocks::number_key("lateral.tf", 0.3, "s", "derivative filter time constant"),
+    usvsim::blocks::number_key("lateral.tt", 5.0, "s", "anti-windup tracking time constant"),
+    usvsim::blocks::flag_key("surge.enabled", true, "false: Fx = 0"),
+    usvsim::blocks::number_key("surge.kp", 200.0, "N/(m/s)", "proportional gain"),
+    usvsim::blocks::number_key("surge.ki", 50.0, "N/m", "integral gain"),
+    usvsim::blocks::number_key("surge.kd", 0.0, "N/(m/s^2)", "derivative gain"),
+    usvsim::blocks::number_key("surge.tf", 0.2, "s", "derivative filter time constant"),
+    usvsim::blocks::number_key("surge.tt", 2.0, "s", "anti-windup tracking time constant"),
+};
+
+// One channel's gains; read() sets every member, the defaults from kPidKeys.
 struct PidGains {
   bool enabled = true;
-  double kp = 0.0, ki = 0.0, kd = 0.0, tf = 0.2, tt = 1.0;
+  double kp = 0.0, ki = 0.0, kd = 0.0, tf = 1.0, tt = 1.0;
 
-  void read(Config& cfg, const std::string& ch) {
-    enabled = cfg.flag(ch + ".enabled", enabled);
-    kp = cfg.number(ch + ".kp", kp, Bounds::non_negative());
-    ki = cfg.number(ch + ".ki", ki, Bounds::non_negative());
-    kd = cfg.number(ch + ".kd", kd, Bounds::non_negative());
-    tf = cfg.number(ch + ".tf", tf, Bounds::positive());
-    tt = cfg.number(ch + ".tt", tt, Bounds::positive());
+  void read(Config& cfg, const usvsim::blocks::KeyTable& keys, const std::string& ch) {
+    enabled = keys.flag(cfg, ch + ".enabled");
+    kp = keys.number(cfg, ch + ".kp", Bounds::non_negative());
+    ki = keys.number(cfg, ch + ".ki", Bounds::non_negative());
+    kd = keys.number(cfg, ch + ".kd", Bounds::non_negative());
+    tf = keys.number(cfg, ch + ".tf", Bounds::positive());
+    tt = keys.number(cfg, ch + ".tt", Bounds::positive());
   }
 };
 
@@ -98,17 +105,19 @@ class Pid {
 class PidController {
  public:
   explicit PidController(std::string_view config_yaml) {
-    surge_g_ = {.enabled = true, .kp = 200.0, .ki = 50.0, .kd = 0.0, .tf = 0.2, .tt = 2.0};
-    heading_g_ = {.enabled = true, .kp = 70.0, .ki = 8.0, .kd = 180.0, .tf = 0.2, .tt = 3.0};
-    lateral_g_ = {.enabled = true, .kp = 30.0, .ki = 2.0, .kd = 200.0, .tf = 0.3, .tt = 5.0};
     Config cfg = Config::parse(config_yaml);
-    surge_g_.read(cfg, "surge");
-    heading_g_.read(cfg, "heading");
-    lateral_g_.read(cfg, "lateral");
+    surge_g_.read(cfg, config_keys(), "surge");
+    heading_g_.read(cfg, config_keys(), "heading");
+    lateral_g_.read(cfg, config_keys(), "lateral");
     cfg.finish();
     surge_.configure(surge_g_);
     heading_.configure(heading_g_);
     lateral_.configure(lateral_g_);
+  }
+
+  // ABI 1.4: the keys and their defaults.
+  static constexpr usvsim::blocks::KeyTable config_keys() {
+    return usvsim::blocks::KeyTable(kPidKeys);
   }
 
   void reset(uint64_t /*seed: deterministic*/) { started_ = false; }

@@ -128,7 +128,8 @@ void open_library(const fs::path& path, Library& lib) {
                       " (major versions must match); rebuild the plugin against this usvsim's "
                       "controller_abi.h");
   }
-  // ABI 1.3 appended the optional copy_state: the 1.0-1.2 descriptor is the shortest accepted.
+  // ABI 1.3 and 1.4 appended the optional copy_state and config_keys: the 1.0-1.2 descriptor is
+  // the shortest accepted.
   if (d->struct_size < USVSIM_DESCRIPTOR_SIZE_1_0) {
     throw PluginError("controller plugin library " + quoted(path) + " (ABI " + plugin +
                       ") declares a descriptor of " + std::to_string(d->struct_size) +
@@ -346,7 +347,8 @@ void ControllerPlugin::call_copy_state(void* dst, const void* src) const {
 }
 
 bool ControllerPlugin::can_copy_state() const {
-  return descriptor_->struct_size >= sizeof(usvsim_controller_descriptor) &&
+  // ABI 1.3's descriptor ends with copy_state; a 1.4 one is longer.
+  return descriptor_->struct_size >= USVSIM_DESCRIPTOR_SIZE_1_3 &&
          descriptor_->copy_state != nullptr;
 }
 

@@ -130,16 +130,16 @@ TEST_F(PluginHost, RejectsAnotherAbiMajorVersion) {
   const std::string e = load_error(path);
   EXPECT_CONTAINS(e, path);
   EXPECT_CONTAINS(e, "built for controller ABI 99.0");
-  EXPECT_CONTAINS(e, "this host implements ABI 1.3");
+  EXPECT_CONTAINS(e, "this host implements ABI 1.4");
 }
 
 TEST_F(PluginHost, RejectsAShortDescriptor) {
   const std::string path = kTestPluginDir + "/usvsim_controller_test_short.so";
   const std::string e = load_error(path);
   EXPECT_CONTAINS(e, path);
-  EXPECT_CONTAINS(e, "(ABI 1.3) declares a descriptor of 16 bytes");
-  // A 1.3 host accepts the 1.0-1.2 descriptor (without copy_state), nothing shorter.
-  EXPECT_CONTAINS(e, std::to_string(USVSIM_DESCRIPTOR_SIZE_1_0) + " bytes of host ABI 1.3");
+  EXPECT_CONTAINS(e, "(ABI 1.4) declares a descriptor of 16 bytes");
+  // A 1.4 host accepts the 1.0-1.2 descriptor (without copy_state), nothing shorter.
+  EXPECT_CONTAINS(e, std::to_string(USVSIM_DESCRIPTOR_SIZE_1_0) + " bytes of host ABI 1.4");
 }
 
 TEST_F(PluginHost, ReportsTheMessageOfAFailingCreate) {
@@ -194,7 +194,7 @@ TEST_F(PluginHost, AnAbi10PluginStillLoadsAndReadsItsFields) {
       usvsim::ControllerPlugin::load(kTestPluginDir + "/usvsim_controller_test_abi10.so", "{}");
   EXPECT_EQ(plugin->abi_version(), (1u << 16u) | 0u);
   EXPECT_EQ(usvsim::abi_version_string(plugin->abi_version()), "1.0");
-  EXPECT_EQ(usvsim::abi_version_string(USVSIM_CONTROLLER_ABI_VERSION), "1.3");
+  EXPECT_EQ(usvsim::abi_version_string(USVSIM_CONTROLLER_ABI_VERSION), "1.4");
   plugin->reset(1);
   auto in = make_input(0, 0.05);
   in.path_length = 300.0;
@@ -209,6 +209,27 @@ TEST_F(PluginHost, AnAbi10PluginStillLoadsAndReadsItsFields) {
   // The 1.1 fields lie after everything a 1.0 plugin reads.
   EXPECT_GE(offsetof(usvsim_controller_input, input_flags),
             offsetof(usvsim_controller_input, vessel) + offsetof(usvsim_vessel_constants, x_cg));
+}
+
+// ABI 1.4 appended config_keys to the descriptor; a plugin built for 1.3 (test_abi13 declares
+// 1.3 and the 1.3 descriptor size, and keeps a trap that aborts where 1.4 put config_keys) loads,
+// runs, still copies its state, and reports no key table.
+TEST_F(PluginHost, AnAbi13PluginStillLoadsAndReportsNoKeyTable) {
+  const std::string path = kTestPluginDir + "/usvsim_controller_test_abi13.so";
+  auto plugin = usvsim::ControllerPlugin::load(path, "{}");
+  EXPECT_EQ(usvsim::abi_version_string(plugin->abi_version()), "1.3");
+  EXPECT_TRUE(plugin->can_copy_state());
+  EXPECT_FALSE(plugin->config_keys().has_value());
+  EXPECT_FALSE(usvsim::plugin_config_keys(path).has_value());
+  plugin->reset(1);
+  usvsim_controller_output out{};
+  plugin->step(make_input(0, 0.05), out);
+  EXPECT_EQ(out.fx, 1.0);
+  EXPECT_EQ(USVSIM_DESCRIPTOR_SIZE_1_3,
+            offsetof(usvsim_controller_descriptor, copy_state) + sizeof(void (*)()));
+  // A 1.0 plugin has no table either.
+  EXPECT_FALSE(
+      usvsim::plugin_config_keys(kTestPluginDir + "/usvsim_controller_test_abi10.so").has_value());
 }
 
 // ABI 1.2 appended the 3-DOF model at the end of the input: the 1.1 layout (448 bytes of

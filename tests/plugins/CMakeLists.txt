@@ -7,9 +7,12 @@
 #   usvsim_controller_test_nan          returns NaN (fy; thrust[1] with {mode: thrust})
 #   usvsim_controller_test_abi10        built against a frozen copy of the ABI 1.0 structs
 #   usvsim_controller_test_realised     ABI 1.1: echoes the realised forces it is given
+#   usvsim_controller_test_abi13        declares ABI 1.3 and its descriptor (copy_state, no
+#                                       config_keys; a trap where 1.4 put it)
+#   usvsim_controller_test_badkeys      its key table (ABI 1.4) lists a key twice
 # Written in C: they also prove that controller_abi.h is valid C.
 set(_usvsim_test_plugin_dir ${PROJECT_BINARY_DIR}/tests/plugins)
-foreach(_kind abi99 short create_fails nan)
+foreach(_kind abi99 short create_fails nan abi13 badkeys)
   set(_tgt usvsim_controller_test_${_kind})
   add_library(${_tgt} MODULE test_plugin.c)
   set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
@@ -18,9 +21,11 @@ foreach(_kind abi99 short create_fails nan)
   target_compile_definitions(${_tgt} PRIVATE TEST_PLUGIN_${_KIND}=1 TEST_PLUGIN_NAME="test_${_kind}")
   target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize)
-  if(TARGET integration_plugin_host)
-    add_dependencies(integration_plugin_host ${_tgt})
-  endif()
+  foreach(_t integration_plugin_host integration_plugin_config)
+    if(TARGET ${_t})
+      add_dependencies(${_t} ${_tgt})
+    endif()
+  endforeach()
 endforeach()
 foreach(_kind abi10 realised)
   set(_tgt usvsim_controller_test_${_kind})
@@ -29,9 +34,11 @@ foreach(_kind abi10 realised)
     C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
   target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize m)
-  if(TARGET integration_plugin_host)
-    add_dependencies(integration_plugin_host ${_tgt})
-  endif()
+  foreach(_t integration_plugin_host integration_plugin_config)
+    if(TARGET ${_t})
+      add_dependencies(${_t} ${_tgt})
+    endif()
+  endforeach()
 endforeach()
 # Faulty plugins (faulty_plugin.c): from t = 3 s each one misbehaves as its name says.
 #   segv abort exit0 hang nan_diag err_overrun err_overrun_big; ctor crashes inside dlopen.

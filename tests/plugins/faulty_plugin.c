@@ -93,6 +93,7 @@ static const usvsim_controller_descriptor g_descriptor = {
     faulty_destroy,
     faulty_reset,
     faulty_step,
+    NULL,
     NULL};
 
 USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get(

@@ -1,6 +1,7 @@
-/* One source, four deliberately broken controller plugins (see CMakeLists.txt). */
+/* One source, five deliberately broken controller plugins and test_abi13 (see CMakeLists.txt). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "usvsim/controller_abi.h"
@@ -62,14 +63,45 @@ static int test_step(void* self, const usvsim_controller_input* in, usvsim_contr
   return USVSIM_OK;
 }
 
+static int test_copy_state(void* dst, const void* src, char* err, size_t err_len) {
+  (void)err;
+  (void)err_len;
+  *(test_state*)dst = *(const test_state*)src;
+  return USVSIM_OK;
+}
+
+#ifdef TEST_PLUGIN_ABI13
+/* test_abi13 is a plugin of ABI 1.3: it declares 1.3 and the 1.3 descriptor size (ending with
+ * copy_state). The word after it, where 1.4 put config_keys, is a trap: a host that read the
+ * descriptor past its declared size would call it and abort. */
+static const usvsim_config_table* test_trap(void) {
+  fprintf(stderr, "test_abi13: the host read config_keys beyond the 1.3 descriptor\n");
+  abort();
+}
+#endif
+
+#ifdef TEST_PLUGIN_BADKEYS
+/* A key table that lists one key twice. */
+static const usvsim_config_key test_keys[] = {
+    {"surge.kp", 1.0, USVSIM_KEY_NUMBER, 0u, "N/(m/s)", "gain"},
+    {"surge.kp", 2.0, USVSIM_KEY_NUMBER, 0u, "N/(m/s)", "the same key again"}};
+static const usvsim_config_table test_table = {
+    (uint32_t)sizeof(usvsim_config_table), (uint32_t)sizeof(usvsim_config_key), 2u, 0u, test_keys};
+static const usvsim_config_table* test_config_keys(void) { return &test_table; }
+#endif
+
 static const usvsim_controller_descriptor g_descriptor = {
-#ifdef TEST_PLUGIN_ABI99
+#if defined(TEST_PLUGIN_ABI99)
     (99u << 16u) | 0u,
+#elif defined(TEST_PLUGIN_ABI13)
+    (1u << 16u) | 3u,
 #else
     USVSIM_CONTROLLER_ABI_VERSION,
 #endif
-#ifdef TEST_PLUGIN_SHORT
+#if defined(TEST_PLUGIN_SHORT)
     16u,
+#elif defined(TEST_PLUGIN_ABI13)
+    (uint32_t)USVSIM_DESCRIPTOR_SIZE_1_3,
 #else
     (uint32_t)sizeof(usvsim_controller_descriptor),
 #endif
@@ -79,7 +111,14 @@ static const usvsim_controller_descriptor g_descriptor = {
     test_destroy,
     test_reset,
     test_step,
+    test_copy_state,
+#if defined(TEST_PLUGIN_ABI13)
+    test_trap};
+#elif defined(TEST_PLUGIN_BADKEYS)
+    test_config_keys};
+#else
     NULL};
+#endif
 
 USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get(
     uint32_t host_abi_version) {

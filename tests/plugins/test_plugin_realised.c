@@ -62,6 +62,7 @@ static const usvsim_controller_descriptor g_descriptor = {
     r_destroy,
     r_reset,
     r_step,
+    NULL,
     NULL};
 
 USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get(

@@ -11,8 +11,9 @@
  *    diagnostics; errors are return codes with a message, never a crash.
  *
  * Configuration (both optional): kp_u (N per m/s, default 150), kp_psi (N m per rad,
- * default 40). This toy reader accepts only the flat flow form "{kp_u: 150, kp_psi: 40}";
- * a C++ plugin would use usvsim/blocks/config.hpp instead.
+ * default 40), reported to the host by config_keys (ABI 1.4, minimal_keys below). This toy reader
+ * accepts only the flat flow form "{kp_u: 150, kp_psi: 40}"; a C++ plugin would use
+ * usvsim/blocks/config.hpp instead.
  */
 #include <math.h>
 #include <stdio.h>
@@ -77,14 +78,23 @@ static int parse_config(const char* text, minimal_controller* c, char* err, size
   }
 }
 
+/* ABI 1.4: the configuration keys and their defaults, which create() also starts from. */
+static const usvsim_config_key minimal_keys[] = {
+    {"kp_u", 150.0, USVSIM_KEY_NUMBER, 0u, "N/(m/s)", "surge-speed proportional gain"},
+    {"kp_psi", 40.0, USVSIM_KEY_NUMBER, 0u, "N m/rad", "heading proportional gain"}};
+static const usvsim_config_table minimal_table = {
+    (uint32_t)sizeof(usvsim_config_table), (uint32_t)sizeof(usvsim_config_key),
+    (uint32_t)(sizeof(minimal_keys) / sizeof(minimal_keys[0])), 0u, minimal_keys};
+static const usvsim_config_table* minimal_config_keys(void) { return &minimal_table; }
+
 static void* minimal_create(const char* config_yaml, char* err, size_t err_len) {
   minimal_controller* c = (minimal_controller*)malloc(sizeof(minimal_controller));
   if (c == NULL) {
     snprintf(err, err_len, "minimal: out of memory");
     return NULL;
   }
-  c->kp_u = 150.0;
-  c->kp_psi = 40.0;
+  c->kp_u = minimal_keys[0].default_value;
+  c->kp_psi = minimal_keys[1].default_value;
   if (!parse_config(config_yaml != NULL ? config_yaml : "{}", c, err, err_len)) {
     free(c);
     return NULL;
@@ -141,7 +151,8 @@ static const usvsim_controller_descriptor minimal_descriptor = {
     minimal_destroy,
     minimal_reset,
     minimal_step,
-    minimal_copy_state};
+    minimal_copy_state,
+    minimal_config_keys};
 
 USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get(
     uint32_t host_abi_version) {

@@ -33,6 +33,11 @@
  *        restore()) copy a controller's internal state through it. A host of 1.3 accepts the
  *        shorter descriptor of a 1.0-1.2 plugin (it then runs unchanged, but a checkpoint of a
  *        run with it cannot be restored: restore refuses, naming the plugin).
+ *   1.4  usvsim_controller_descriptor gains, at its end, the optional `config_keys` (NULL: the
+ *        plugin reports none): a table of the configuration keys the plugin reads, each with
+ *        its default, kind, unit and one line of documentation, so that tools (`usvsim plugins
+ *        --config NAME`, tools/tune.py) take a plugin's defaults from the plugin itself. A host
+ *        of 1.4 accepts the shorter descriptor of a 1.0-1.3 plugin; it then has no table.
  *
  * Errors cross the boundary as return codes plus a message written into a caller-owned
  * buffer, never as C++ exceptions.
@@ -53,7 +58,7 @@ extern "C" {
 #endif
 
 #define USVSIM_CONTROLLER_ABI_MAJOR 1u
-#define USVSIM_CONTROLLER_ABI_MINOR 3u
+#define USVSIM_CONTROLLER_ABI_MINOR 4u
 #define USVSIM_CONTROLLER_ABI_VERSION \
   ((USVSIM_CONTROLLER_ABI_MAJOR << 16u) | USVSIM_CONTROLLER_ABI_MINOR)
 #define USVSIM_ABI_MAJOR_OF(v) (((v) >> 16u) & 0xffffu)
@@ -195,6 +200,34 @@ typedef struct usvsim_controller_output {
   usvsim_diagnostic diag[USVSIM_MAX_DIAGNOSTICS];
 } usvsim_controller_output;
 
+/* ABI 1.4: the kinds of a configuration key. */
+#define USVSIM_KEY_NUMBER 0u /* a number */
+#define USVSIM_KEY_FLAG 1u   /* true/false (1/0); default_value is 0 or 1 */
+
+/* ABI 1.4: one configuration key of a plugin. */
+typedef struct usvsim_config_key {
+  const char* key;      /* as in the scenario's controller.config, a channel's keys flattened
+                           to "channel.key", e.g. "heading.kp"; unique within the table */
+  double default_value; /* the value the plugin uses when the config does not set the key */
+  uint32_t kind;        /* USVSIM_KEY_* */
+  uint32_t reserved;    /* 0 */
+  const char* unit;     /* SI unit ("-" when dimensionless) */
+  const char* doc;      /* one line */
+} usvsim_config_key;
+
+/* ABI 1.4: the table a plugin's config_keys() returns; static, valid while the library is
+ * loaded. It lists the keys whose default is a constant, in the plugin's order; a key whose
+ * default is derived at run time (from the controller period or the vessel constants) is
+ * documented by the plugin but not listed. keys[i] lies at (const char*)keys + i * key_size:
+ * a reader touches only the fields of usvsim_config_key that lie inside key_size. */
+typedef struct usvsim_config_table {
+  uint32_t struct_size; /* sizeof(usvsim_config_table) in the plugin */
+  uint32_t key_size;    /* sizeof(usvsim_config_key) in the plugin: the stride of keys[] */
+  uint32_t n_keys;      /* entries of keys[] */
+  uint32_t reserved;    /* 0 */
+  const usvsim_config_key* keys;
+} usvsim_config_table;
+
 typedef struct usvsim_controller_descriptor {
   uint32_t abi_version;    /* USVSIM_CONTROLLER_ABI_VERSION the plugin was built with */
   uint32_t struct_size;    /* sizeof(usvsim_controller_descriptor) in the plugin */
@@ -212,10 +245,15 @@ typedef struct usvsim_controller_descriptor {
    * `dst`, two instances of this plugin created from the same config_yaml, so that dst's next
    * steps return exactly what src's would. */
   int (*copy_state)(void* dst, const void* src, char* err, size_t err_len);
+  /* ABI 1.4, optional (NULL: no table). The plugin's configuration keys and their defaults
+   * (usvsim_config_table); the host may call it without an instance, at any time. */
+  const usvsim_config_table* (*config_keys)(void);
 } usvsim_controller_descriptor;
 
-/* The descriptor of ABI 1.0-1.2 (without copy_state): the shortest one a 1.3 host accepts. */
+/* The descriptor of ABI 1.0-1.2 (without copy_state): the shortest one a 1.4 host accepts. */
 #define USVSIM_DESCRIPTOR_SIZE_1_0 offsetof(usvsim_controller_descriptor, copy_state)
+/* The descriptor of ABI 1.3 (copy_state, without config_keys). */
+#define USVSIM_DESCRIPTOR_SIZE_1_3 offsetof(usvsim_controller_descriptor, config_keys)
 
 typedef const usvsim_controller_descriptor* (*usvsim_controller_get_fn)(uint32_t host_abi_version);
 

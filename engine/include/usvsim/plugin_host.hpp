@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -93,6 +94,30 @@ struct PluginInfo {
 // in dlopen() (its constructors) is listed with the reason; nothing is created.
 std::vector<PluginInfo> list_plugins();
 
+// ABI 1.4: one configuration key a plugin reports (usvsim_config_key), copied out of the
+// library.
+struct PluginConfigKey {
+  std::string key;  // "channel.key" or "key", as in the scenario's controller.config
+  double default_value = 0.0;
+  uint32_t kind = USVSIM_KEY_NUMBER;  // USVSIM_KEY_*
+  std::string unit;
+  std::string doc;
+};
+using PluginConfigKeys = std::vector<PluginConfigKey>;
+
+// The table of descriptor d's config_keys (ABI 1.4), copied and checked (every key named,
+// unique, with a finite default, a flag's 0 or 1, a known kind), in the plugin's order. nullopt
+// when the plugin has none: a descriptor older than 1.4 (shorter than
+// USVSIM_DESCRIPTOR_SIZE_1_3 + the pointer) or a NULL config_keys. A malformed table is a
+// PluginError naming `library`.
+std::optional<PluginConfigKeys> read_config_keys(const usvsim_controller_descriptor& d,
+                                                 const std::string& library);
+
+// Opens plugin NAME (or a path, see find_plugin) without creating a controller and returns
+// read_config_keys() of its descriptor. Throws PluginError (not found, ABI mismatch, a
+// malformed table).
+std::optional<PluginConfigKeys> plugin_config_keys(const std::string& name_or_path);
+
 // One loaded plugin with one controller instance. Owns the library handle and the
 // instance: destruction calls destroy() and then dlclose().
 class ControllerPlugin final : public Controller {
@@ -120,6 +145,8 @@ class ControllerPlugin final : public Controller {
   [[nodiscard]] std::shared_ptr<const ControllerState> save_state() const override;
   void load_state(const ControllerState& state) override;
   [[nodiscard]] bool can_copy_state() const;
+  // read_config_keys() of this plugin's descriptor.
+  [[nodiscard]] std::optional<PluginConfigKeys> config_keys() const;
   [[nodiscard]] const std::string& description() const { return description_; }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
   [[nodiscard]] uint32_t abi_version() const { return descriptor_->abi_version; }

@@ -19,7 +19,9 @@
 #include <string>
 
 #include "adrc.hpp"
+#include "adrc_keys.hpp"
 #include "config.hpp"
+#include "config_keys.hpp"
 #include "math.hpp"
 #include "plugin.hpp"
 
@@ -32,76 +34,67 @@ inline double optional_or_auto(Config& cfg, const std::string& key, const Bounds
   return v ? *v : kAuto;
 }
 
-// Default bandwidth (rad/s) of the measurement prefilter of every channel: above every default
-// loop crossover (surge kp 1, heading 1/h1 = 0.67, lateral 0.4 rad/s) and every default ESO
-// bandwidth (2-4 rad/s), and below the 1-10 Hz band in which the white sensor noise of a 20 Hz
-// controller would otherwise reach the ESO's disturbance estimate unattenuated.
-inline constexpr double kPrefilterWf = 10.0;
-
-// Gains of one second-order (TD + ESO + NLSEF) channel; NaN = derive at the first step.
+// Gains of one second-order (TD + ESO + NLSEF) channel; NaN = derive at the first step. read()
+// sets every member: the defaults are those of the key table (adrc_keys.hpp).
 struct SecondOrderGains {
   bool enabled = true;
   double r0 = 0.0, h0 = kAuto;
   double wo = 0.0, beta1 = kAuto, beta2 = kAuto, beta3 = kAuto, delta = 0.0, b0 = kAuto;
-  double b0_scale = 1.0;
+  double b0_scale = 0.0;
   double c = 0.0, r1 = 0.0, h1 = 0.0;
-  double wf = kPrefilterWf;  // measurement prefilter bandwidth (used with `prefilter: true`)
+  double wf = 0.0;  // measurement prefilter bandwidth (used with `prefilter: true`)
 
-  void read(Config& cfg, const std::string& ch, const SecondOrderGains& def) {
-    *this = def;
-    enabled = cfg.flag(ch + ".enabled", def.enabled);
-    r0 = cfg.number(ch + ".r0", def.r0, Bounds::positive());
+  void read(Config& cfg, const std::string& ch, const KeyTable& keys) {
+    enabled = keys.flag(cfg, ch + ".enabled");
+    r0 = keys.number(cfg, ch + ".r0", Bounds::positive());
     h0 = optional_or_auto(cfg, ch + ".h0", Bounds::positive());
-    wo = cfg.number(ch + ".wo", def.wo, Bounds::positive());
+    wo = keys.number(cfg, ch + ".wo", Bounds::positive());
     beta1 = optional_or_auto(cfg, ch + ".beta1", Bounds::positive());
     beta2 = optional_or_auto(cfg, ch + ".beta2", Bounds::positive());
     beta3 = optional_or_auto(cfg, ch + ".beta3", Bounds::positive());
-    delta = cfg.number(ch + ".delta", def.delta, Bounds::positive());
+    delta = keys.number(cfg, ch + ".delta", Bounds::positive());
     b0 = optional_or_auto(cfg, ch + ".b0", Bounds::positive());
-    b0_scale = cfg.number(ch + ".b0_scale", def.b0_scale, Bounds::positive());
-    c = cfg.number(ch + ".c", def.c, Bounds::positive());
-    r1 = cfg.number(ch + ".r1", def.r1, Bounds::positive());
-    h1 = cfg.number(ch + ".h1", def.h1, Bounds::positive());
-    wf = cfg.number(ch + ".wf", def.wf, Bounds::positive());
+    b0_scale = keys.number(cfg, ch + ".b0_scale", Bounds::positive());
+    c = keys.number(cfg, ch + ".c", Bounds::positive());
+    r1 = keys.number(cfg, ch + ".r1", Bounds::positive());
+    h1 = keys.number(cfg, ch + ".h1", Bounds::positive());
+    wf = keys.number(cfg, ch + ".wf", Bounds::positive());
   }
 };
 
 struct SurgeGains {
   bool enabled = true;
-  double r0 = 0.3, h0 = kAuto;
-  double wo = 4.0, beta1 = kAuto, beta2 = kAuto, delta = 0.05, b0 = kAuto;
-  double b0_scale = 1.0;
-  double kp = 1.0;
-  double wf = kPrefilterWf;
+  double r0 = 0.0, h0 = kAuto;
+  double wo = 0.0, beta1 = kAuto, beta2 = kAuto, delta = 0.0, b0 = kAuto;
+  double b0_scale = 0.0;
+  double kp = 0.0;
+  double wf = 0.0;
 
-  void read(Config& cfg) {
-    enabled = cfg.flag("surge.enabled", enabled);
-    r0 = cfg.number("surge.r0", r0, Bounds::positive());
+  void read(Config& cfg, const KeyTable& keys) {
+    enabled = keys.flag(cfg, "surge.enabled");
+    r0 = keys.number(cfg, "surge.r0", Bounds::positive());
     h0 = optional_or_auto(cfg, "surge.h0", Bounds::positive());
-    wo = cfg.number("surge.wo", wo, Bounds::positive());
+    wo = keys.number(cfg, "surge.wo", Bounds::positive());
     beta1 = optional_or_auto(cfg, "surge.beta1", Bounds::positive());
     beta2 = optional_or_auto(cfg, "surge.beta2", Bounds::positive());
-    delta = cfg.number("surge.delta", delta, Bounds::positive());
+    delta = keys.number(cfg, "surge.delta", Bounds::positive());
     b0 = optional_or_auto(cfg, "surge.b0", Bounds::positive());
-    b0_scale = cfg.number("surge.b0_scale", b0_scale, Bounds::positive());
-    kp = cfg.number("surge.kp", kp, Bounds::positive());
-    wf = cfg.number("surge.wf", wf, Bounds::positive());
+    b0_scale = keys.number(cfg, "surge.b0_scale", Bounds::positive());
+    kp = keys.number(cfg, "surge.kp", Bounds::positive());
+    wf = keys.number(cfg, "surge.wf", Bounds::positive());
   }
 };
 
-// The documented defaults of the second-order channels (controllers/adrc/adrc.cpp).
-inline SecondOrderGains second_order_defaults(double r0, double wo, double r1, double h1) {
+// The documented defaults of a second-order channel ("heading" or "lateral"): those of the key
+// table, with h0, beta* and b0 derived at the first step.
+inline SecondOrderGains second_order_defaults(const std::string& ch) {
+  Config none = Config::parse("{}");
   SecondOrderGains g;
-  g.r0 = r0;
-  g.wo = wo;
-  g.delta = 0.05;
-  g.c = 1.0;
-  g.r1 = r1;
-  g.h1 = h1;
+  g.read(none, ch, KeyTable(kAdrcKeys));
   return g;
 }
-inline SecondOrderGains heading_defaults() { return second_order_defaults(0.2, 3.0, 0.3, 1.5); }
-inline SecondOrderGains lateral_defaults() { return second_order_defaults(0.05, 2.0, 0.05, 2.5); }
+inline SecondOrderGains heading_defaults() { return second_order_defaults("heading"); }
+inline SecondOrderGains lateral_defaults() { return second_order_defaults("lateral"); }
 
 // Explicit Euler keeps the ESO's linear zone stable and non-oscillatory for wo h < 1
 // (poles of I + h A at 1 - wo h); refuse gains beyond that.
@@ -244,14 +237,15 @@ struct ChannelB0 {
 // Surge (first order on speed), heading and lateral loops of the study's ADRC.
 class AdrcLoops {
  public:
-  // Reads every key documented in controllers/adrc/adrc.cpp (the caller calls cfg.finish()).
-  void read(Config& cfg) {
-    use_realised_ = cfg.flag("realised_forces", use_realised_);
-    prefilter_ = cfg.flag("prefilter", prefilter_);
-    lag_comp_ = cfg.flag("prefilter_lag_comp", lag_comp_);
-    surge_gains_.read(cfg);
-    heading_gains_.read(cfg, "heading", heading_defaults());
-    lateral_gains_.read(cfg, "lateral", lateral_defaults());
+  // Reads every key documented in controllers/adrc/adrc.cpp, the defaults from `keys` (which
+  // holds kAdrcKeys; the caller calls cfg.finish()).
+  void read(Config& cfg, const KeyTable& keys) {
+    use_realised_ = keys.flag(cfg, "realised_forces");
+    prefilter_ = keys.flag(cfg, "prefilter");
+    lag_comp_ = keys.flag(cfg, "prefilter_lag_comp");
+    surge_gains_.read(cfg, keys);
+    heading_gains_.read(cfg, "heading", keys);
+    lateral_gains_.read(cfg, "lateral", keys);
   }
   // Time constants (s) of the low-pass on each channel's disturbance estimate before the
   // feedforward (0: none). Call before the first step.

@@ -6,6 +6,8 @@
 //   explicit Controller(std::string_view config_yaml);        // may throw
 //   void reset(uint64_t seed);                                // may throw
 //   void step(const usvsim_controller_input&, usvsim_controller_output&);  // may throw
+// optionally (ABI 1.4) its configuration keys and defaults (config_keys.hpp)
+//   static constexpr KeyTable config_keys();
 // and one line
 //   USVSIM_DEFINE_CONTROLLER(Controller, "name", "one-line description")
 // in one source file exports the ABI entry point. Exceptions never cross the boundary:
@@ -27,6 +29,7 @@
 #include <type_traits>
 
 #include "config.hpp"
+#include "config_keys.hpp"
 #include "usvsim/controller_abi.h"
 
 namespace usvsim::blocks {
@@ -273,6 +276,19 @@ struct Glue {
       return static_cast<Fn>(nullptr);
     }
   }
+  // ABI 1.4: the table of a controller class with a static config_keys() (a KeyTable).
+  static const usvsim_config_table* config_keys() noexcept {
+    static constexpr usvsim_config_table table = Controller::config_keys().table();
+    return &table;
+  }
+  static constexpr auto config_keys_fn() noexcept {
+    using Fn = const usvsim_config_table* (*)();
+    if constexpr (requires { Controller::config_keys(); }) {
+      return static_cast<Fn>(&config_keys);
+    } else {
+      return static_cast<Fn>(nullptr);
+    }
+  }
 };
 
 }  // namespace detail
@@ -291,6 +307,7 @@ struct Glue {
         &::usvsim::blocks::detail::Glue<Class>::destroy,                                     \
         &::usvsim::blocks::detail::Glue<Class>::reset,                                       \
         &::usvsim::blocks::detail::Glue<Class>::step,                                        \
-        ::usvsim::blocks::detail::Glue<Class>::copy_state_fn()};                             \
+        ::usvsim::blocks::detail::Glue<Class>::copy_state_fn(),                              \
+        ::usvsim::blocks::detail::Glue<Class>::config_keys_fn()};                            \
     return &descriptor;                                                                      \
   }
