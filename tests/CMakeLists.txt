@@ -65,6 +65,14 @@ add_test(NAME tools.tune_smoke
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.tune_smoke PROPERTIES LABELS integration)
 
+# tools/tune.py's start point is the plugins' key table (ABI 1.4, `usvsim plugins --config`).
+add_test(NAME python.tune_start
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_tune_start.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.tune_start PROPERTIES LABELS python TIMEOUT 300
+  ENVIRONMENT "USVSIM_BIN=$<TARGET_FILE:usvsim>;USVSIM_PLUGIN_PATH=${PROJECT_BINARY_DIR}/lib")
+
 # A real single-node SLURM (tests/cluster/slurm_single_node.sh): munged, slurmctld and slurmd
 # as root on localhost, a 4-shard array of a tiny suite with a dependent merge, compared with
 # the unsharded run. Skipped (exit 77) when not root or slurm-wlm/munge are missing.

@@ -5,23 +5,31 @@ usage: tools/tune.py CONTROLLER [--evals N] [--lambda-ah L] [--seeds 1,2,3]
                      [--cases scenarios/paper/calm.yaml,scenarios/paper/current.yaml]
                      [--no-delay-comp] [--prefilter] [--jobs J] [--duration S] [--out tune-out]
                      [--max-speed-shortfall M/S] [--max-stern-saturation FRACTION]
-                     [--usvsim build/bin/usvsim] [--write FILE]
+                     [--usvsim build/bin/usvsim] [--write FILE] [--print-start]
 
 The procedure (docs/TUNING.md states it in full; every controller gets exactly this):
-  1. Start point: the plugin's documented defaults (the comment block at the top of
-     controllers/CONTROLLER/CONTROLLER.cpp; START below repeats them so that the search has
-     a value to multiply), or with --start FILE the config of an earlier stage's best.yaml.
-     Nothing hand-tuned goes in. The project's gains come from two stages with the same
-     budget each: stage 1 with lambda = 0 from the defaults (track first), stage 2 with
-     lambda = 0.01 from stage 1's best (then trade energy against tracking).
-  2. Searched: every gain the plugin exposes that has a non-zero default, filter and
-     anti-windup constants included (PID: kp, ki, kd, tf, tt per channel; ADRC: TD r0,
-     ESO bandwidth wo, fal delta, b0 scale, NLSEF c, r1, h1 per channel, surge kp;
-     adrc_model: the same 19 as ADRC, with k_ff = 1 and no z3 low-pass). With --prefilter
-     (adrc, adrc_model) the ESOs' measurement prefilter is switched on (`prefilter: true`,
-     fixed like --no-delay-comp) and its bandwidth wf per channel is searched too, from the
-     plugin's documented default: 22 gains.
-     Keys whose default is 0 (PID surge.kd) cannot be searched multiplicatively and stay 0.
+  1. Start point: the plugin's own defaults, read from the plugin (its ABI 1.4 key table,
+     `usvsim plugins --config CONTROLLER` of the --usvsim binary; tune.py keeps no copy), or
+     with --start FILE the config of an earlier stage's best.yaml. Nothing hand-tuned goes in.
+     The project's gains come from two stages with the same budget each: stage 1 with
+     lambda = 0 from the defaults (track first), stage 2 with lambda = 0.01 from stage 1's best
+     (then trade energy against tracking). --print-start prints the searched keys and their
+     start values (JSON) and exits.
+  2. Searched: every number key of the table with a non-zero default, filter and anti-windup
+     constants included (PID: kp, ki, kd, tf, tt per channel; ADRC: TD r0, ESO bandwidth wo,
+     fal delta, b0 scale, NLSEF c, r1, h1 per channel, surge kp; adrc_model: the same 19 as
+     ADRC, with k_ff = 1 and no z3 low-pass), except (the rules of not_searched() below):
+       - flags (enabled, realised_forces, prefilter, model, ...): switches, not gains;
+       - keys whose default is 0 (PID surge.kd, adrc_model ff_tau): a multiplicative search
+         cannot move them, they stay 0;
+       - k_ff (adrc_model): it lives in [0, 1] with its default at the upper bound, where x*2 is
+         out of range; ff_tau in any case (the k_ff trade-off is the study
+         scenarios/studies/kff/);
+       - the prefilter bandwidths wf, unless --prefilter.
+     With --prefilter (a plugin whose table has the flag `prefilter`: adrc, adrc_model) the
+     ESOs' measurement prefilter is switched on (`prefilter: true`, fixed like --no-delay-comp)
+     and its bandwidth wf per channel is searched too, from the plugin's default: 22 gains.
+     Keys the table does not list (ADRC's h0, beta*, b0: derived at run time) are not searched.
   3. Objective, over every case in --cases and every seed in --seeds (default: the calm and
      the 0.5 m/s current cases, seeds 1, 2, 3: six full-route runs per evaluation):
         J = mean(RMS XTE [m]) + lambda * mean(motor Ah)  (+ 100 per failed, incomplete or
@@ -39,7 +47,9 @@ The procedure (docs/TUNING.md states it in full; every controller gets exactly t
      control authority left for a disturbance, and without this constraint the first ADRC
      tuning sat at a stern limit 42 % of the calm path time (ESO noise amplification in its
      surge loop; docs/TUNING.md).
-  4. Coordinate search in the fixed order of START: for each gain try x*f and x/f
+  4. Coordinate search in the fixed order of the plugin's key table (the order in which the
+     plugin lists its keys; adrc and pid list them heading, lateral, surge, which is the order
+     of the earlier START table): for each gain try x*f and x/f
      (f = 2 on the first sweep; f -> sqrt(f) after a sweep without improvement), keep the
      first improvement, until the budget of --evals evaluations (default 80, the same for
      every controller) is used or f < 1.02.
@@ -58,51 +68,47 @@ import re
 import subprocess
 import sys
 
-# Start values = the plugins' documented defaults (see the header comments of
-# controllers/adrc/adrc.cpp and controllers/pid/pid.cpp). b0_scale multiplies the plugin's
-# geometry-derived b0, so the search needs no copy of the vessel's numbers.
-START = {
-    "adrc": {
-        "heading.wo": 3.0, "heading.r1": 0.3, "heading.h1": 1.5, "heading.c": 1.0,
-        "heading.r0": 0.2, "heading.delta": 0.05, "heading.b0_scale": 1.0,
-        "lateral.wo": 2.0, "lateral.r1": 0.05, "lateral.h1": 2.5, "lateral.c": 1.0,
-        "lateral.r0": 0.05, "lateral.delta": 0.05, "lateral.b0_scale": 1.0,
-        "surge.kp": 1.0, "surge.wo": 4.0, "surge.r0": 0.3, "surge.delta": 0.05,
-        "surge.b0_scale": 1.0,
-    },
-    "pid": {
-        "heading.kp": 70.0, "heading.kd": 180.0, "heading.ki": 8.0, "heading.tf": 0.2,
-        "heading.tt": 3.0,
-        "lateral.kp": 30.0, "lateral.kd": 200.0, "lateral.ki": 2.0, "lateral.tf": 0.3,
-        "lateral.tt": 5.0,
-        "surge.kp": 200.0, "surge.ki": 50.0, "surge.tf": 0.2, "surge.tt": 2.0,
-    },
+# Keys of the table that are never searched, whatever their default (see the docstring, 2.):
+# suffix -> reason.
+NOT_SEARCHED_SUFFIXES = {
+    ".k_ff": "in [0, 1] with the default at the upper bound; the k_ff study covers it",
+    ".ff_tau": "default 0 (no low-pass); the k_ff study covers it",
 }
-# adrc_model (controllers/adrc_model/adrc_model.cpp): the same 19 gains from the same defaults
-# as adrc (the plugin shares adrc's loops and key table), with its 3-DOF model on and k_ff = 1.
-# k_ff and ff_tau are not searched: k_ff lives in [0, 1] with its default at the upper bound,
-# where x*2 is out of range, and ff_tau defaults to 0, which multiplication cannot move; the
-# k_ff trade-off is the study scenarios/studies/kff/.
-START["adrc_model"] = dict(START["adrc"])
-# --prefilter (adrc, adrc_model): the structural switch `prefilter: true` (the ESOs' measurement
-# prefilter, controllers/adrc/adrc.cpp) is fixed, like --no-delay-comp, and its bandwidth wf per
-# channel is searched from the plugin's documented default (10 rad/s), each key placed after
-# its channel's other keys.
-PREFILTER_WF = 10.0
 
 
-def search_keys(ctrl, prefilter):
-    start = dict(START[ctrl])
-    if not prefilter:
-        return start
-    out = {}
-    for ch in ("heading", "lateral", "surge"):
-        for k, v in start.items():
-            if k.startswith(ch + "."):
-                out[k] = v
-        out[ch + ".wf"] = PREFILTER_WF
-    assert set(out) >= set(start)
-    return out
+def plugin_keys(usvsim, ctrl):
+    """The key table plugin `ctrl` reports (`usvsim plugins --config CTRL`, ABI 1.4): a list of
+    {"key", "kind", "default", "unit", "doc"} in the plugin's order."""
+    p = subprocess.run([usvsim, "plugins", "--config", ctrl], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"tune: {usvsim} plugins --config {ctrl} failed: {p.stderr.strip()}")
+    table = json.loads(p.stdout)
+    if table.get("keys") is None:
+        raise SystemExit(f"tune: plugin {ctrl} reports no configuration keys (ABI < 1.4): "
+                         "there is no start point to search from")
+    return table["keys"]
+
+
+def not_searched(entry, prefilter):
+    """Why a table entry is not searched ("" when it is)."""
+    key = entry["key"]
+    if entry["kind"] != "number":
+        return "a flag"
+    if entry["default"] == 0.0:
+        return "default 0: a multiplicative search cannot move it"
+    for suffix, why in NOT_SEARCHED_SUFFIXES.items():
+        if key.endswith(suffix):
+            return why
+    if key.endswith(".wf") and not prefilter:
+        return "prefilter bandwidth, searched with --prefilter only"
+    if "." not in key:
+        return "a top-level key (the search writes channel keys only)"
+    return ""
+
+
+def search_keys(table, prefilter):
+    """The searched keys and their start values (the plugin's defaults), in table order."""
+    return {e["key"]: float(e["default"]) for e in table if not not_searched(e, prefilter)}
 
 
 PENALTY = 100.0
@@ -230,7 +236,7 @@ def evaluate(args, pool, ctrl, cfg, n):
 def parse_args():
     """The command line, checked; the output folder made; the fixed config keys."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("controller", choices=sorted(START))
+    ap.add_argument("controller", help="plugin name (adrc, adrc_model, pid, ...)")
     ap.add_argument("--evals", type=int, default=80)
     ap.add_argument("--lambda-ah", type=float, default=0.01, help="m of RMS XTE per motor Ah")
     ap.add_argument("--max-speed-shortfall", type=float, default=0.03, help="m/s")
@@ -247,17 +253,23 @@ def parse_args():
     ap.add_argument("--out", default="tune-out")
     ap.add_argument("--usvsim", default="build/bin/usvsim")
     ap.add_argument("--write", default="", help="also write best.yaml to this path")
+    ap.add_argument("--print-start", action="store_true",
+                    help="print the searched keys and their start values (JSON) and exit")
     args = ap.parse_args()
     if args.evals < 1 or args.lambda_ah < 0 or args.jobs < 1 or args.max_stern_saturation < 0:
         ap.error("--evals and --jobs must be >= 1, --lambda-ah and --max-stern-saturation >= 0")
     args.seeds = [int(s) for s in args.seeds.split(",") if s]
     args.cases = [c for c in args.cases.split(",") if c]
-    if args.prefilter and args.controller not in ("adrc", "adrc_model"):
-        ap.error("--prefilter is an option of adrc and adrc_model")
+    args.table = plugin_keys(args.usvsim, args.controller)
+    has_prefilter = any(e["key"] == "prefilter" and e["kind"] == "flag" for e in args.table)
+    if args.prefilter and not has_prefilter:
+        ap.error(f"--prefilter: plugin {args.controller} has no `prefilter` flag")
     # The switch is written either way: a run's config merges with the base chain's (the paper
     # base inherits controllers/adrc.yaml), so leaving it out would inherit the base's setting.
     args.fixed = ("prefilter: true, " if args.prefilter else
-                  "prefilter: false, " if args.controller in ("adrc", "adrc_model") else "")
+                  "prefilter: false, " if has_prefilter else "")
+    if args.print_start:
+        return args
     tag = (f"{args.controller}_l{args.lambda_ah:g}" + ("_pf" if args.prefilter else "")
            + ("_nodc" if args.no_delay_comp else "")
            + ("_from_start" if args.start else ""))
@@ -297,7 +309,10 @@ def write_outputs(args, history, best, cfg, n):
 
 def main():
     args = parse_args()
-    start = search_keys(args.controller, args.prefilter)
+    start = search_keys(args.table, args.prefilter)
+    if args.print_start:
+        print(json.dumps(start))
+        return 0
     keys = list(start)
     cfg = dict(start)
     if args.start:
