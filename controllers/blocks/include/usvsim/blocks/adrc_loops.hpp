@@ -390,8 +390,9 @@ class AdrcLoops {
     started_ = true;
   }
 
+  // read() sets these three from the key table (realised_forces, prefilter, prefilter_lag_comp).
   bool use_realised_ = true;
-  bool prefilter_ = false;  // measurement prefilter on every ESO (default off: plain ADRC)
+  bool prefilter_ = false;  // measurement prefilter on every ESO
   bool lag_comp_ = true;    // with the prefilter: its lag compensated on the state estimates
   bool realised_ = false;   // this tick's ESOs were fed the realised forces
   SurgeGains surge_gains_;
