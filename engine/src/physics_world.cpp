@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "force_terms.hpp"
@@ -37,6 +38,15 @@ constexpr double kMaxRate = 50.0;       // rad/s
 constexpr double kQuayThickness = 1.0;  // m
 constexpr double kQuayTop = -2.0;       // m (z_N, above the water)
 constexpr double kQuayBottom = 10.0;    // m (z_N, below)
+
+// The vessel's hydrostatics as load_vessel computed them (for env.fluid): the hull model uses
+// them, not computing them again.
+const hydro::HydrostaticSummary& loaded_hydrostatics(const hydro::VesselParams& v) {
+  if (!(v.hydrostatics.volume > 0.0)) {
+    throw std::invalid_argument("PhysicsWorld: the vessel's hydrostatics are not computed");
+  }
+  return v.hydrostatics;
+}
 
 }  // namespace
 
@@ -87,7 +97,7 @@ struct PhysicsWorld::Impl {
   bool contact = false;
 
   Impl(const hydro::VesselParams& v, const EnvironmentModels& e, double step)
-      : hull(v, e.fluid),
+      : hull(v, loaded_hydrostatics(v), e.fluid),
         thrusters(v.thrusters, v.electrical, e.fluid.rho),
         env(e),
         windage(v.windage),

@@ -34,18 +34,31 @@ using namespace detail;
 
 // ------------------------------------------------------------------------------ HullModel
 
-HullModel::HullModel(const VesselParams& params, const FluidProperties& fluid)
-    : fluid_(fluid), coef_(params.hull_coefficients) {
+namespace {
+
+// The section checks of the HullModel constructors, before any hydrostatics.
+const VesselParams& checked_sections(const VesselParams& params) {
   if (params.hull.empty()) throw std::invalid_argument("HullModel: no hull sections");
-  if (params.hull.size() > kMaxSections) {
-    throw std::invalid_argument("HullModel: more than " + std::to_string(kMaxSections) +
+  if (params.hull.size() > HullModel::kMaxSections) {
+    throw std::invalid_argument("HullModel: more than " + std::to_string(HullModel::kMaxSections) +
                                 " sections");
   }
   for (const auto& s : params.hull) {
     if (s.yz.size() < 3) throw std::invalid_argument("HullModel: a section has < 3 vertices");
     if (!(s.dx > 0.0)) throw std::invalid_argument("HullModel: a section has dx <= 0");
   }
-  hs_ = compute_hydrostatics(params, fluid);
+  return params;
+}
+
+}  // namespace
+
+HullModel::HullModel(const VesselParams& params, const FluidProperties& fluid)
+    : HullModel(params, compute_hydrostatics(checked_sections(params), fluid), fluid) {}
+
+HullModel::HullModel(const VesselParams& params, const HydrostaticSummary& hs,
+                     const FluidProperties& fluid)
+    : fluid_(fluid), coef_(params.hull_coefficients), hs_(hs) {
+  checked_sections(params);
   mass_ = params.mass;
   inertia_ = params.inertia_cg_B.diagonal();
   r_cg_ = params.r_cg_B;

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -499,7 +500,16 @@ void periods_and_damping(const VesselParams& p, const StripDamping& rad, Hydrost
 
 }  // namespace
 
+namespace {
+std::atomic<std::size_t> g_hydrostatics_computations{0};
+}  // namespace
+
+std::size_t hydrostatics_computations() noexcept {
+  return g_hydrostatics_computations.load(std::memory_order_relaxed);
+}
+
 HydrostaticSummary compute_hydrostatics(const VesselParams& p, const FluidProperties& fluid) {
+  g_hydrostatics_computations.fetch_add(1, std::memory_order_relaxed);
   if (p.hull.empty()) throw std::invalid_argument("vessel has no hull sections");
   if (!(p.mass > 0.0)) throw std::invalid_argument("vessel mass must be > 0");
   const Packed k = pack(p);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "usvsim/hydro/hull.hpp"
 #include "usvsim/model.hpp"
 #include "usvsim/simulation.hpp"
 
@@ -104,6 +105,21 @@ TEST(Simulation, BatteryFiguresAgreeBetweenSummaryAndTelemetry) {
               hotel_A * usvsim::compile(usvsim::load_scenario(sc))->vessel.electrical.bus_voltage *
                   r.sim_time_s / 3600.0,
               1e-7);
+}
+
+// One definition of the hydrostatics (issue 12): compile() computes them once, when it loads
+// the vessel asset; the run's hull model reuses the Model's, computing nothing again.
+TEST(Simulation, HydrostaticsComputedOncePerModel) {
+  auto spec = usvsim::load_scenario(kSrc / "scenarios/manoeuvres/zigzag.yaml");
+  spec.simulation.duration = 1.0;
+  const std::size_t before = usvsim::hydro::hydrostatics_computations();
+  const auto model = usvsim::compile(spec);
+  EXPECT_EQ(usvsim::hydro::hydrostatics_computations(), before + 1);
+  usvsim::RunOptions ro;
+  ro.out_dir = tmp("hydrostatics_once");
+  const auto r = usvsim::run(model, ro);
+  ASSERT_FALSE(r.failed) << r.failure_reason;
+  EXPECT_EQ(usvsim::hydro::hydrostatics_computations(), before + 1);
 }
 
 TEST(Simulation, SameSeedBitwiseIdenticalTelemetry) {

@@ -193,6 +193,39 @@ BodyState at_pose(const HullModel& h, const Eigen::Vector3d& p_NR, const Eigen::
   return s;
 }
 
+// The hydrostatics given to HullModel are used as given (issue 12: the engine passes the
+// loader's): none computed, a changed value shows in the model, and the loader's own result
+// gives the model of HullModel(p) to the bit.
+TEST(HullModel, UsesTheGivenHydrostatics) {
+  const VesselParams p = box_vessel(2.0, 0.8, 0.6, 200.0, -0.1, 40);
+  const HydrostaticSummary hs = compute_hydrostatics(p);
+  HydrostaticSummary changed = hs;
+  changed.added_mass[2] *= 2.0;
+  changed.d44 += 1.0;
+  const std::size_t before = hydrostatics_computations();
+  const HullModel given(p, changed);
+  const HullModel reused(p, hs);
+  EXPECT_EQ(hydrostatics_computations(), before);
+  EXPECT_EQ(given.added_mass()[2], changed.added_mass[2]);
+  EXPECT_EQ(given.hydrostatics().d44, changed.d44);
+  Wrench heave;
+  heave.F_B.z() = 100.0;
+  EXPECT_NE(given.added_mass_scaled(heave).F_B.z(), reused.added_mass_scaled(heave).F_B.z());
+  const HullModel own(p);
+  EXPECT_EQ(hydrostatics_computations(), before + 1);
+  BodyState s = at_pose(own, Eigen::Vector3d(0.1, 0.0, hs.z_ref + 0.02),
+                        Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX())));
+  s.v_NC_B = Eigen::Vector3d(1.0, 0.2, 0.1);
+  s.w_NB_B = Eigen::Vector3d(0.1, 0.05, 0.2);
+  Wrench a, b;
+  own.compute(s, WaterSurfaceView{}, 0.0, a);
+  reused.compute(s, WaterSurfaceView{}, 0.0, b);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.F_B[i], b.F_B[i]);
+    EXPECT_EQ(a.M_B[i], b.M_B[i]);
+  }
+}
+
 TEST(HullModel, BuoyancyBalancesWeightAtEquilibrium) {
   const VesselParams p = box_vessel(2.0, 0.8, 0.6, 200.0, -0.1, 40);
   const HullModel h(p);

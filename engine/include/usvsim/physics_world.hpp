@@ -118,7 +118,9 @@ struct PhysicsState {
 
 class PhysicsWorld {
  public:
-  // Throws std::invalid_argument for dt outside (0, 0.1] or unusable parameters.
+  // The hull uses vessel.hydrostatics as given (load_vessel computes them for the fluid that
+  // env.fluid must then be). Throws std::invalid_argument for dt outside (0, 0.1], unusable
+  // parameters or hydrostatics not computed.
   PhysicsWorld(const hydro::VesselParams& vessel, const EnvironmentModels& env,
                const QuayList& quays, double dt, const InitialPose& pose = {});
   ~PhysicsWorld();

@@ -155,6 +155,9 @@ LewisAddedMass lewis_added_mass(double half_beam, double draft, double area, dou
 // Throws std::invalid_argument when the hull cannot float (too heavy: the message says
 // "sinks: needs X m^3, hull holds Y m^3") or no equilibrium is found.
 HydrostaticSummary compute_hydrostatics(const VesselParams& p, const FluidProperties& fluid = {});
+// How many times compute_hydrostatics has run in this process (all threads), for the tests that
+// check a run computes them once (at load_vessel) and reuses them.
+std::size_t hydrostatics_computations() noexcept;
 
 // Buoyancy, centre of buoyancy and waterplane of the hull at a given pose of the reference
 // point (N frame) in calm water: the static part of HullModel, for tests and tools.
@@ -204,6 +207,10 @@ class HullModel {
   // std::invalid_argument for unusable parameters (no sections, > kMaxSections, a hull that
   // cannot float: see compute_hydrostatics).
   explicit HullModel(const VesselParams& params, const FluidProperties& fluid = {});
+  // The same from hydrostatics already computed, hs = compute_hydrostatics(params, fluid) (the
+  // vessel loader's VesselParams::hydrostatics): used as given, not computed again.
+  HullModel(const VesselParams& params, const HydrostaticSummary& hs,
+            const FluidProperties& fluid = {});
 
   // Hull wrench about the CG in B at state s and time t (see the file comment). const, no
   // allocation, no mutable state: one model can serve several threads.

@@ -168,7 +168,8 @@ struct MixerGeometry {
 };
 
 // Hydrostatics and derived numbers at the floating equilibrium, from the sections
-// (compute_hydrostatics in hull.hpp). Filled by the loader for the default fluid.
+// (compute_hydrostatics in hull.hpp). Filled once, by the loader (load_vessel, for its fluid);
+// the hull model of a run reuses them.
 struct HydrostaticSummary {
   // Equilibrium pose (x = y = yaw = 0): reference-point depth and attitude.
   double z_ref = 0.0;  // m, N-frame z of the reference point (> 0: floats deeper than design)
