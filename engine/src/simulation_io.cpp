@@ -77,17 +77,7 @@ std::optional<std::string> CapsizeMonitor::update(double t, double roll, double 
 
 void write_summary_json(const RunResult& r, const std::filesystem::path& file) {
   nlohmann::ordered_json j;
-  j["scenario"] = r.scenario;
-  j["controller"] = r.controller;
-  j["seed"] = r.seed;
-  j["sim_time_s"] = r.sim_time_s;
-  j["wall_time_s"] = r.wall_time_s;
-  j["real_time_factor"] = r.real_time_factor;
-  for_each_scalar_metric(r.metrics, [&](const char* name, double v) { j[name] = v; });
-  j["saturation_fraction"] = r.metrics.saturation_fraction;
-  j["collisions"] = r.metrics.collisions;
-  j["completed"] = r.completed;
-  j["failed"] = r.failed;
+  for_each_summary_field(r, [&](const char* name, const auto& v) { j[name] = v; });
   if (r.failed) j["failure_reason"] = r.failure_reason;
   write_file_checked(file, j.dump(2) + '\n');  // throws naming the file and errno
 }

@@ -19,6 +19,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "usvsim/bench.hpp"
@@ -178,20 +179,17 @@ class PySimulation {
       finished_ = true;
     }
     const usvsim::RunResult& r = result_;
-    const usvsim::RunMetrics& m = r.metrics;
     py::dict d;
-    d["scenario"] = r.scenario;
-    d["controller"] = r.controller;
-    d["seed"] = r.seed;
-    d["sim_time_s"] = r.sim_time_s;
-    d["wall_time_s"] = r.wall_time_s;
-    d["real_time_factor"] = r.real_time_factor;
-    usvsim::for_each_scalar_metric(m, [&](const char* name, double v) { d[name] = v; });
-    d["path_time_s"] = m.path_time_s;
-    d["saturation_fraction"] = copy_of(m.saturation_fraction);
-    d["collisions"] = m.collisions;
-    d["completed"] = r.completed;
-    d["failed"] = r.failed;
+    usvsim::for_each_summary_field(
+        r,
+        [&](const char* name, const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<double>>) {
+            d[name] = copy_of(v);
+          } else {
+            d[name] = v;
+          }
+        },
+        true);
     d["failure_reason"] = r.failure_reason;
     return d;
   }
