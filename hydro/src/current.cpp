@@ -5,43 +5,31 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "checks_internal.hpp"
+
 namespace usvsim::hydro {
 
-namespace {
-[[noreturn]] void bad(const char* field, double value, const char* why) {
-  std::ostringstream os;
-  os.precision(17);
-  os << field << " = " << value << ": " << why;
-  throw std::invalid_argument(os.str());
-}
-}  // namespace
+using detail::bad;
+using detail::require_positive;
 
 void validate(const CurrentSpec& spec) {
-  if (!std::isfinite(spec.speed) || spec.speed < 0.0) {
-    bad("CurrentSpec.speed", spec.speed, "current speed must be a finite number >= 0 m/s");
-  }
-  if (!std::isfinite(spec.from_deg) || spec.from_deg < 0.0 || spec.from_deg >= 360.0) {
-    bad("CurrentSpec.from_deg", spec.from_deg, "direction must be in [0, 360) degrees");
-  }
+  detail::require_nonneg("CurrentSpec.speed", spec.speed,
+                         "current speed must be a finite number >= 0 m/s");
+  detail::require_direction("CurrentSpec.from_deg", spec.from_deg);
   if (spec.profile != CurrentSpec::Profile::Uniform &&
       spec.profile != CurrentSpec::Profile::Linear &&
       spec.profile != CurrentSpec::Profile::PowerLaw) {
     bad("CurrentSpec.profile", static_cast<double>(spec.profile), "unknown profile");
   }
-  if (!std::isfinite(spec.reference_depth) || !(spec.reference_depth > 0.0)) {
-    bad("CurrentSpec.reference_depth", spec.reference_depth,
-        "profile reference depth must be a finite number > 0 m");
-  }
-  if (!std::isfinite(spec.exponent) || !(spec.exponent > 0.0)) {
-    bad("CurrentSpec.exponent", spec.exponent, "power-law exponent must be a finite number > 0");
-  }
+  require_positive("CurrentSpec.reference_depth", spec.reference_depth,
+                   "profile reference depth must be a finite number > 0 m");
+  require_positive("CurrentSpec.exponent", spec.exponent,
+                   "power-law exponent must be a finite number > 0");
 }
 
 CurrentModel::CurrentModel(const CurrentSpec& spec) : spec_(spec) {
   validate(spec);
-  const double from = spec.from_deg * std::numbers::pi / 180.0;
-  // "From" direction -> flows towards from + 180 deg: minus the unit vector it comes from.
-  surface_N_ = Eigen::Vector3d(-spec.speed * std::cos(from), -spec.speed * std::sin(from), 0.0);
+  surface_N_ = spec.speed * detail::flow_direction_N(spec.from_deg);
 }
 
 Eigen::Vector3d CurrentModel::velocity_N(double depth) const {

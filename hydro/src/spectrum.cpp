@@ -31,17 +31,6 @@ constexpr double kPmPeakFactor = 0.40;
 
 namespace detail {
 
-[[noreturn]] void bad(const char* field, double value, const char* why) {
-  std::ostringstream os;
-  os.precision(17);
-  os << field << " = " << value << ": " << why;
-  throw std::invalid_argument(os.str());
-}
-
-void require_finite(const char* field, double v) {
-  if (!std::isfinite(v)) bad(field, v, "must be a finite number");
-}
-
 // PM in its Hs / peak-frequency form (DNV-RP-C205 §3.5.5): integrates to Hs^2/16 exactly.
 double pm_hs_form(double hs, double wp, double w) {
   const double r = wp / w;

@@ -1,14 +1,11 @@
 // Internal to hydro/src: what waves.cpp (the wave field) takes from spectrum.cpp (the spectra).
 #pragma once
 
+#include "checks_internal.hpp"
 #include "usvsim/hydro/waves.hpp"
 
 namespace usvsim::hydro::detail {
 
-// Throws std::invalid_argument "field = value: why" (the value to 17 digits).
-[[noreturn]] void bad(const char* field, double value, const char* why);
-// Throws std::invalid_argument naming `field` unless v is finite.
-void require_finite(const char* field, double v);
 // S(w) of the resolved sea, m^2 s (0 for w <= 0 and in calm water).
 double density(const ResolvedSea& sea, const WaveSpec& spec, double w);
 // Integral of S over [lo, hi]: composite 5-point Gauss-Legendre on `pieces` sub-intervals.
