@@ -226,6 +226,33 @@ struct WaveFieldAccess {
     return FloatCoefs{p,         p + m,     p + 2 * m, p + 3 * m, p + 4 * m, p + 5 * m,
                       p + 6 * m, p + 7 * m, p + 8 * m, p + 9 * m, p + 10 * m};
   }
+  // The double kernels' loop over blocks of kBlock components: the phases' cos and sin at
+  // (x, y, t) in c, s, then body(q, j0, nb, c, s).
+  template <class Body>
+  static void phase_blocks(const WaveField& f, double x, double y, double t, Body&& body) {
+    const Coefs q = coefs(f);
+    const size_t padded = f.kx_.size();
+    alignas(64) double c[kBlock], s[kBlock];
+    for (size_t j0 = 0; j0 < padded; j0 += kBlock) {
+      const size_t nb = std::min(kBlock, padded - j0);
+      phase_block(q, j0, nb, x, y, t, c, s);  // one sin/cos per component for every output
+      body(q, j0, nb, c, s);
+    }
+  }
+  // The float kernels' loop over blocks of kBlock components: the rotation of the phases over
+  // one point step (dx, dy) in cd, sd, then body(q, fq, j0, nb, cd, sd).
+  template <class Body>
+  static void step_blocks(const WaveField& f, double dx, double dy, Body&& body) {
+    const Coefs q = coefs(f);
+    const FloatCoefs fq = float_coefs(f);
+    const size_t padded = f.kx_.size();
+    alignas(64) float cd[kBlock], sd[kBlock];
+    for (size_t j0 = 0; j0 < padded; j0 += kBlock) {
+      const size_t nb = std::min(kBlock, padded - j0);
+      step_block_f(q, j0, nb, dx, dy, cd, sd);
+      body(q, fq, j0, nb, cd, sd);
+    }
+  }
 };
 
 WaveField WaveField::build(const WaveSpec& spec, uint64_t wave_stream_seed) {
@@ -381,30 +408,22 @@ WaveComponent WaveField::component(size_t i) const {
 WaveSample WaveField::sample(double x_N, double y_N, double t) const {
   WaveSample o;
   if (n_ == 0) return o;
-  const Coefs q = WaveFieldAccess::coefs(*this);
-  const size_t padded = kx_.size();
-  alignas(64) double c[kBlock], s[kBlock];
-  for (size_t j0 = 0; j0 < padded; j0 += kBlock) {
-    const size_t nb = std::min(kBlock, padded - j0);
-    phase_block(q, j0, nb, x_N, y_N, t, c, s);  // one sin/cos per component for every output
-    point_block_t<double, Coefs, false>(q, j0, nb, c, s, nullptr, nullptr, o);
-  }
+  WaveFieldAccess::phase_blocks(
+      *this, x_N, y_N, t, [&](const Coefs& q, size_t j0, size_t nb, double* c, double* s) {
+        point_block_t<double, Coefs, false>(q, j0, nb, c, s, nullptr, nullptr, o);
+      });
   return o;
 }
 
 double WaveField::elevation(double x_N, double y_N, double t) const {
   if (n_ == 0) return 0.0;
-  const Coefs q = WaveFieldAccess::coefs(*this);
-  const size_t padded = kx_.size();
-  alignas(64) double c[kBlock], s[kBlock];
   double e[kLanes] = {};
-  for (size_t j0 = 0; j0 < padded; j0 += kBlock) {
-    const size_t nb = std::min(kBlock, padded - j0);
-    phase_block(q, j0, nb, x_N, y_N, t, c, s);
-    for (size_t j = 0; j < nb; j += kLanes) {
-      for (size_t l = 0; l < kLanes; ++l) e[l] += q.a[j0 + j + l] * c[j + l];
-    }
-  }
+  WaveFieldAccess::phase_blocks(
+      *this, x_N, y_N, t, [&](const Coefs& q, size_t j0, size_t nb, const double* c, double*) {
+        for (size_t j = 0; j < nb; j += kLanes) {
+          for (size_t l = 0; l < kLanes; ++l) e[l] += q.a[j0 + j + l] * c[j + l];
+        }
+      });
   return lane_sum(e);
 }
 
@@ -412,13 +431,10 @@ void WaveField::sample_line(double x0, double y0, double dx, double dy, size_t n
                             WaveSample* out) const {
   for (size_t i = 0; i < n; ++i) out[i] = WaveSample{};
   if (n_ == 0 || n == 0) return;
-  const Coefs q = WaveFieldAccess::coefs(*this);
-  const FloatCoefs fq = WaveFieldAccess::float_coefs(*this);
-  const size_t padded = kx_.size();
-  alignas(64) float c[kBlock], s[kBlock], cd[kBlock], sd[kBlock];
-  for (size_t j0 = 0; j0 < padded; j0 += kBlock) {
-    const size_t nb = std::min(kBlock, padded - j0);
-    step_block_f(q, j0, nb, dx, dy, cd, sd);
+  // One block of components over all the points, from the block's step rotation (cd, sd).
+  const auto block = [&](const Coefs& q, const FloatCoefs& fq, size_t j0, size_t nb,
+                         const float* cd, const float* sd) {
+    alignas(64) float c[kBlock], s[kBlock];
     for (size_t i0 = 0; i0 < n; i0 += kChunkF) {
       // Exact phase at the first point of each chunk bounds the recurrence's rounding drift.
       const size_t i1 = std::min(n, i0 + kChunkF);
@@ -428,21 +444,19 @@ void WaveField::sample_line(double x0, double y0, double dx, double dy, size_t n
       for (size_t i = i0; i < i1; ++i)
         point_block_t<float, FloatCoefs, true>(fq, j0, nb, c, s, cd, sd, out[i]);
     }
-  }
+  };
+  WaveFieldAccess::step_blocks(*this, dx, dy, block);
 }
 
 void WaveField::elevation_grid(double x0, double y0, double dx, double dy, size_t nx, size_t ny,
                                double t, float* out) const {
   std::fill(out, out + nx * ny, 0.0f);
   if (n_ == 0 || nx == 0) return;
-  const Coefs q = WaveFieldAccess::coefs(*this);
-  const FloatCoefs fq = WaveFieldAccess::float_coefs(*this);
-  const size_t padded = kx_.size();
-  alignas(64) float c[kBlock], s[kBlock], cd[kBlock], sd[kBlock];
-  for (size_t j0 = 0; j0 < padded; j0 += kBlock) {
-    const size_t nb = std::min(kBlock, padded - j0);
+  // One block of components over all the rows, from the block's step rotation (cd, sd).
+  const auto block = [&](const Coefs& q, const FloatCoefs& fq, size_t j0, size_t nb,
+                         const float* cd, const float* sd) {
+    alignas(64) float c[kBlock], s[kBlock];
     const float* a = fq.a + j0;
-    step_block_f(q, j0, nb, dx, 0.0, cd, sd);
     for (size_t row = 0; row < ny; ++row) {
       const double y = y0 + static_cast<double>(row) * dy;
       float* dst = out + row * nx;
@@ -452,7 +466,8 @@ void WaveField::elevation_grid(double x0, double y0, double dx, double dy, size_
         for (size_t i = i0; i < i1; ++i) dst[i] += point_block_eta_f(a, nb, c, s, cd, sd);
       }
     }
-  }
+  };
+  WaveFieldAccess::step_blocks(*this, dx, 0.0, block);
 }
 
 }  // namespace usvsim::hydro
