@@ -21,10 +21,7 @@
 namespace usvsim {
 
 namespace fs = std::filesystem;
-using plugin_detail::kPrefix;
-using plugin_detail::kSuffix;
-using plugin_detail::Library;
-using plugin_detail::open_library;
+using namespace plugin_detail;  // kPrefix, kSuffix, Library, open_library (internal header)
 
 namespace {
 

@@ -237,14 +237,7 @@ class ConfigParser {
   [[noreturn]] void fail(size_t pos, const std::string& msg) const {
     int line = 1;
     int col = 1;
-    for (size_t i = 0; i < pos && i < text_.size(); ++i) {
-      if (text_[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
+    position(pos, line, col);
     throw ConfigError("controller config line " + std::to_string(line) + ", column " +
                       std::to_string(col) + ": " + msg);
   }
