@@ -24,6 +24,7 @@
 #include <sstream>
 #include <vector>
 #include "support/fixtures.hpp"
+#include "support/v2500_like_constants.hpp"
 
 namespace {
 
@@ -35,22 +36,7 @@ class PluginHost : public ::testing::Test {
   void SetUp() override { usvsim_test::fixtures::use_build_plugins(); }
 };
 
-usvsim_vessel_constants v2500() {
-  usvsim_vessel_constants v{};
-  v.struct_size = sizeof(v);
-  v.n_thrusters = 3;
-  v.mass = 180.0;
-  v.inertia_zz = 100.0;
-  v.length = 2.5;
-  v.x_bow_thruster = 0.95;
-  v.y_stern_thruster = 0.30;
-  v.alpha_stern = 10.0 * std::numbers::pi / 180.0;
-  v.thrust_max[0] = v.thrust_max[1] = 100.0;
-  v.thrust_min[0] = v.thrust_min[1] = -60.0;
-  v.thrust_max[2] = 25.0;
-  v.thrust_min[2] = -25.0;
-  return v;
-}
+usvsim_vessel_constants v2500() { return usvsim_test::v2500_like_constants(); }
 
 usvsim_controller_input make_input(uint32_t k, double period) {
   usvsim_controller_input in{};

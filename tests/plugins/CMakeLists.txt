@@ -12,52 +12,45 @@
 #   usvsim_controller_test_badkeys      its key table (ABI 1.4) lists a key twice
 # Written in C: they also prove that controller_abi.h is valid C.
 set(_usvsim_test_plugin_dir ${PROJECT_BINARY_DIR}/tests/plugins)
-foreach(_kind abi99 short create_fails nan abi13 badkeys)
-  set(_tgt usvsim_controller_test_${_kind})
-  add_library(${_tgt} MODULE test_plugin.c)
+# usvsim_test_plugin(TARGET SOURCE TESTS...): a C11 plugin module in that folder, its
+# warnings errors, built before the TESTS that load it.
+function(usvsim_test_plugin _tgt _src)
+  add_library(${_tgt} MODULE ${_src})
   set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
     C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
-  string(TOUPPER ${_kind} _KIND)
-  target_compile_definitions(${_tgt} PRIVATE TEST_PLUGIN_${_KIND}=1 TEST_PLUGIN_NAME="test_${_kind}")
-  target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize)
-  foreach(_t integration_plugin_host integration_plugin_config)
+  target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Werror)
+  foreach(_t ${ARGN})
     if(TARGET ${_t})
       add_dependencies(${_t} ${_tgt})
     endif()
   endforeach()
+endfunction()
+foreach(_kind abi99 short create_fails nan abi13 badkeys)
+  set(_tgt usvsim_controller_test_${_kind})
+  usvsim_test_plugin(${_tgt} test_plugin.c integration_plugin_host integration_plugin_config)
+  string(TOUPPER ${_kind} _KIND)
+  target_compile_definitions(${_tgt} PRIVATE TEST_PLUGIN_${_KIND}=1 TEST_PLUGIN_NAME="test_${_kind}")
+  target_compile_options(${_tgt} PRIVATE -Wpedantic)
+  target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize)
 endforeach()
 foreach(_kind abi10 realised)
   set(_tgt usvsim_controller_test_${_kind})
-  add_library(${_tgt} MODULE test_plugin_${_kind}.c)
-  set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
-    C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
-  target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  usvsim_test_plugin(${_tgt} test_plugin_${_kind}.c integration_plugin_host
+    integration_plugin_config)
+  target_compile_options(${_tgt} PRIVATE -Wpedantic)
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize m)
-  foreach(_t integration_plugin_host integration_plugin_config)
-    if(TARGET ${_t})
-      add_dependencies(${_t} ${_tgt})
-    endif()
-  endforeach()
 endforeach()
 # Faulty plugins (faulty_plugin.c): from t = 3 s each one misbehaves as its name says.
 #   segv abort exit0 hang nan_diag err_overrun err_overrun_big; ctor crashes inside dlopen.
 foreach(_kind segv abort exit0 hang nan_diag err_overrun err_overrun_big ctor)
   set(_tgt usvsim_controller_faulty_${_kind})
-  add_library(${_tgt} MODULE faulty_plugin.c)
-  set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
-    C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
+  usvsim_test_plugin(${_tgt} faulty_plugin.c integration_faulty_plugins
+    integration_durable_output integration_validate_plugins)
   string(TOUPPER ${_kind} _KIND)
   target_compile_definitions(${_tgt} PRIVATE FAULT_${_KIND}=1 FAULTY_NAME="faulty_${_kind}"
     _DEFAULT_SOURCE=1)
-  target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Werror)
   # No sanitizer: the faults are the point (ASan would report them itself, in the child).
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi m)
-  foreach(_t integration_faulty_plugins integration_durable_output integration_validate_plugins)
-    if(TARGET ${_t})
-      add_dependencies(${_t} ${_tgt})
-    endif()
-  endforeach()
 endforeach()
 # The host test also loads the real plugins; the example test installs the whole build.
 foreach(_t integration_plugin_host integration_example_plugin)

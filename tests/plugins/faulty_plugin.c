@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "plugin_stubs.h"
 #include "usvsim/controller_abi.h"
 
 /* The controller ticks every 0.05 s; the tick at t = 3 s is at 2.99999... in floating point. */
@@ -15,33 +16,10 @@
  * behaviour that GCC may delete or turn into a trap). */
 static int* volatile g_null = 0;
 
-typedef struct {
-  int unused;
-} faulty_state;
-
-static faulty_state g_state;
-
 #ifdef FAULT_CTOR
 /* Runs inside dlopen(). */
 __attribute__((constructor)) static void faulty_ctor(void) { *g_null = 1; }
 #endif
-
-static void* faulty_create(const char* config_yaml, char* err, size_t err_len) {
-  (void)config_yaml;
-  (void)err;
-  (void)err_len;
-  return &g_state;
-}
-
-static void faulty_destroy(void* self) { (void)self; }
-
-static int faulty_reset(void* self, uint64_t seed, char* err, size_t err_len) {
-  (void)self;
-  (void)seed;
-  (void)err;
-  (void)err_len;
-  return USVSIM_OK;
-}
 
 static int faulty_step(void* self, const usvsim_controller_input* in, usvsim_controller_output* out,
                        char* err, size_t err_len) {
@@ -89,9 +67,9 @@ static const usvsim_controller_descriptor g_descriptor = {
     (uint32_t)sizeof(usvsim_controller_descriptor),
     FAULTY_NAME,
     "deliberately faulty plugin for the containment tests",
-    faulty_create,
-    faulty_destroy,
-    faulty_reset,
+    stub_create,
+    stub_destroy,
+    stub_reset,
     faulty_step,
     NULL,
     NULL};

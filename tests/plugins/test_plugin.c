@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "plugin_stubs.h"
 #include "usvsim/controller_abi.h"
 
 typedef struct {
@@ -23,16 +24,6 @@ static void* test_create(const char* config_yaml, char* err, size_t err_len) {
   g_state.thrust_mode = strstr(config_yaml, "thrust") != NULL;
   return &g_state;
 #endif
-}
-
-static void test_destroy(void* self) { (void)self; }
-
-static int test_reset(void* self, uint64_t seed, char* err, size_t err_len) {
-  (void)self;
-  (void)seed;
-  (void)err;
-  (void)err_len;
-  return USVSIM_OK;
 }
 
 static int test_step(void* self, const usvsim_controller_input* in, usvsim_controller_output* out,
@@ -108,8 +99,8 @@ static const usvsim_controller_descriptor g_descriptor = {
     TEST_PLUGIN_NAME,
     "deliberately broken plugin for the host tests",
     test_create,
-    test_destroy,
-    test_reset,
+    stub_destroy,
+    stub_reset,
     test_step,
     test_copy_state,
 #if defined(TEST_PLUGIN_ABI13)

@@ -7,24 +7,9 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "plugin_stubs.h"
 #include "usvsim/controller_abi.h"
 
-static int g_instance;
-
-static void* r_create(const char* config_yaml, char* err, size_t err_len) {
-  (void)config_yaml;
-  (void)err;
-  (void)err_len;
-  return &g_instance;
-}
-static void r_destroy(void* self) { (void)self; }
-static int r_reset(void* self, uint64_t seed, char* err, size_t err_len) {
-  (void)self;
-  (void)seed;
-  (void)err;
-  (void)err_len;
-  return USVSIM_OK;
-}
 static void add(usvsim_controller_output* out, const char* name, double v) {
   usvsim_diagnostic* d = &out->diag[out->n_diagnostics++];
   snprintf(d->name, USVSIM_DIAG_NAME_LEN, "%s", name);
@@ -58,9 +43,9 @@ static const usvsim_controller_descriptor g_descriptor = {
     (uint32_t)sizeof(usvsim_controller_descriptor),
     "test_realised",
     "echoes the realised forces (ABI 1.1)",
-    r_create,
-    r_destroy,
-    r_reset,
+    stub_create,
+    stub_destroy,
+    stub_reset,
     r_step,
     NULL,
     NULL};

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/test_scene.hpp"
 #include "usvsim/map.hpp"
 #include "usvsim/path.hpp"
 #include "usvsim/render/adapters.hpp"
@@ -14,18 +15,9 @@
 namespace usvsim::render {
 namespace {
 
-const std::filesystem::path kRoot(USVSIM_SOURCE_DIR);
+using test::mesh_volume;
 
-double mesh_volume(const Mesh& m) {
-  double v = 0.0;
-  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const Eigen::Vector3d a = m.positions[m.indices[t]].cast<double>();
-    const Eigen::Vector3d b = m.positions[m.indices[t + 1]].cast<double>();
-    const Eigen::Vector3d c = m.positions[m.indices[t + 2]].cast<double>();
-    v += a.dot(b.cross(c)) / 6.0;
-  }
-  return std::abs(v);
-}
+const std::filesystem::path kRoot(USVSIM_SOURCE_DIR);
 
 TEST(RenderAdapters, V2500HullAndThrusters) {
   const hydro::VesselParams p = load_vessel(kRoot / "assets/vessels/v2500.yaml");

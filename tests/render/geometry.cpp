@@ -20,6 +20,7 @@
 namespace usvsim::render {
 namespace {
 
+using test::mesh_volume;
 using usvsim::hydro::kPi;
 
 TEST(RenderFrames, NedToGlAxes) {
@@ -96,17 +97,6 @@ TEST(RenderCamera, HeadingWrapsTheShortWay) {
 }
 
 // --- Hull mesh -------------------------------------------------------------------------
-
-double mesh_volume(const Mesh& m) {  // divergence theorem, |sum of signed tetrahedra|
-  double v = 0.0;
-  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-    const Eigen::Vector3d a = m.positions[m.indices[t]].cast<double>();
-    const Eigen::Vector3d b = m.positions[m.indices[t + 1]].cast<double>();
-    const Eigen::Vector3d c = m.positions[m.indices[t + 2]].cast<double>();
-    v += a.dot(b.cross(c)) / 6.0;
-  }
-  return std::abs(v);
-}
 
 // Closed and consistently oriented: every directed edge appears once and its reverse once.
 bool closed_and_oriented(const Mesh& m) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 
 #include "usvsim/render/adapters.hpp"
 #include "usvsim/render/image.hpp"
+#include "usvsim/render/mesh.hpp"
 #include "usvsim/render/renderer.hpp"
 #include "usvsim/render/scene.hpp"
 
@@ -29,6 +31,18 @@ extern "C" __attribute__((used)) const char* __lsan_default_suppressions() {
 #endif
 
 namespace usvsim::render::test {
+
+// Volume enclosed by a closed triangle mesh: the divergence theorem, |sum of signed tetrahedra|.
+inline double mesh_volume(const Mesh& m) {
+  double v = 0.0;
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    const Eigen::Vector3d a = m.positions[m.indices[t]].cast<double>();
+    const Eigen::Vector3d b = m.positions[m.indices[t + 1]].cast<double>();
+    const Eigen::Vector3d c = m.positions[m.indices[t + 2]].cast<double>();
+    v += a.dot(b.cross(c)) / 6.0;
+  }
+  return std::abs(v);
+}
 
 inline constexpr double kLength = 2.5;  // m
 inline constexpr double kHalfBeam = 0.5;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,19 +36,55 @@ std::string run(const std::string& cmd) {
   return out;
 }
 
-TEST(RenderVideo, Mp4HasTheFramesSizeAndRate) {
-  if (!have_program("ffmpeg") || !have_program("ffprobe"))
-    GTEST_SKIP() << "ffmpeg/ffprobe not on PATH: MP4 output cannot be made or checked here";
+// ffmpeg and ffprobe on PATH, and USVSIM_FFMPEG unset so that the encoder finds that ffmpeg.
+bool have_ffmpeg() {
   ::unsetenv("USVSIM_FFMPEG");
-  const auto out = test::tmp_dir() / "run.mp4";
+  return have_program("ffmpeg") && have_program("ffprobe");
+}
+
+// ffprobe's counted-frame report on the first video stream of `file`: the -show_entries list
+// and the -of writer.
+std::string ffprobe(const std::filesystem::path& file, const std::string& entries,
+                    const std::string& writer = "json") {
+  return run("ffprobe -v error -count_frames -select_streams v:0 -show_entries " + entries +
+             " -of " + writer + " '" + file.string() + "'");
+}
+
+// A width x height renderer looking down on the test vessel.
+struct TopView {
   RenderOptions o;
-  o.width = 320;
-  o.height = 240;
-  o.camera.mode = CameraMode::top;
-  Renderer r(o);
-  StaticScene s;
-  s.vessel = test::test_vessel();
-  r.set_scene(s);
+  Renderer r;
+  TopView(int width, int height) : o(top_options(width, height)), r(o) {
+    StaticScene s;
+    s.vessel = test::test_vessel();
+    r.set_scene(s);
+  }
+  static RenderOptions top_options(int width, int height) {
+    RenderOptions o;
+    o.width = width;
+    o.height = height;
+    o.camera.mode = CameraMode::top;
+    return o;
+  }
+};
+
+// ITU-R BT.601, limited range, of an RGB triple in [0, 1]: Y, and Cb, Cr of a block mean.
+double bt601_y(const double* c) {
+  return 16.0 + 219.0 * (0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]);
+}
+double bt601_u(const double* m) {
+  return 128.0 + 224.0 * (-0.168736 * m[0] - 0.331264 * m[1] + 0.5 * m[2]);
+}
+double bt601_v(const double* m) {
+  return 128.0 + 224.0 * (0.5 * m[0] - 0.418688 * m[1] - 0.081312 * m[2]);
+}
+
+TEST(RenderVideo, Mp4HasTheFramesSizeAndRate) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH: MP4 output cannot be checked";
+  const auto out = test::tmp_dir() / "run.mp4";
+  TopView view(320, 240);
+  const RenderOptions& o = view.o;
+  Renderer& r = view.r;
   constexpr int kFrames = 36;
   constexpr double kFps = 12.0;
   {
@@ -63,9 +100,7 @@ TEST(RenderVideo, Mp4HasTheFramesSizeAndRate) {
     enc.close();
   }
   const std::string json =
-      run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-          "stream=codec_name,pix_fmt,width,height,r_frame_rate,nb_read_frames -of json '" +
-          out.string() + "'");
+      ffprobe(out, "stream=codec_name,pix_fmt,width,height,r_frame_rate,nb_read_frames");
   const auto j = nlohmann::json::parse(json, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << json;
   ASSERT_EQ(j["streams"].size(), 1u) << json;
@@ -81,8 +116,7 @@ TEST(RenderVideo, Mp4HasTheFramesSizeAndRate) {
 // `render --duration D --fps f` writes N = round(D f) frames and a container that lasts N/f,
 // as ffprobe counts them (usvsim 0.1 wrote 151 frames, 5.033 s, for 5 s at 30 frames/s).
 TEST(RenderVideo, ClipHasDurationTimesFpsFramesExactly) {
-  if (!have_program("ffmpeg") || !have_program("ffprobe"))
-    GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
   const std::filesystem::path exe = std::filesystem::path(USVSIM_BINARY_DIR) / "bin" / "usvsim";
   const auto out = test::tmp_dir() / "exact.mp4";
   std::filesystem::remove(out);
@@ -91,10 +125,7 @@ TEST(RenderVideo, ClipHasDurationTimesFpsFramesExactly) {
                           "--quiet --out '" +
                           out.string() + "' > /dev/null 2>&1; echo $?";
   ASSERT_EQ(run(cmd), "0\n") << cmd;
-  const std::string json =
-      run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-          "stream=nb_read_frames:format=duration -of json '" +
-          out.string() + "'");
+  const std::string json = ffprobe(out, "stream=nb_read_frames:format=duration");
   const auto j = nlohmann::json::parse(json, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << json;
   EXPECT_EQ(j["streams"][0]["nb_read_frames"], "30") << json;
@@ -105,14 +136,9 @@ TEST(RenderVideo, ClipHasDurationTimesFpsFramesExactly) {
 // The pipelined read-back returns each frame one call later, in the order drawn, byte for byte
 // what read_rgb() gives (GL's RGBA rows, bottom first), and the last one from read_rgba_drain().
 TEST(RenderVideo, PipelinedReadBackIsReadRgbOneFrameLate) {
-  RenderOptions o;
-  o.width = 96;
-  o.height = 64;
-  o.camera.mode = CameraMode::top;
-  Renderer r(o);
-  StaticScene s;
-  s.vessel = test::test_vessel();
-  r.set_scene(s);
+  TopView view(96, 64);
+  const RenderOptions& o = view.o;
+  Renderer& r = view.r;
   const auto w = static_cast<std::size_t>(o.width), h = static_cast<std::size_t>(o.height);
   ASSERT_EQ(r.rgba_bytes(), 4 * w * h);
   std::vector<RgbImage> want;
@@ -153,14 +179,9 @@ TEST(RenderVideo, PipelinedReadBackIsReadRgbOneFrameLate) {
 void check_pipelined_mp4(Mp4Input input) {
   const bool yuv = input == Mp4Input::yuv420p;
   const auto out = test::tmp_dir() / (yuv ? "yuv.mp4" : "gl_rows.mp4");
-  RenderOptions o;
-  o.width = 160;
-  o.height = 96;
-  o.camera.mode = CameraMode::top;
-  Renderer r(o);
-  StaticScene s;
-  s.vessel = test::test_vessel();
-  r.set_scene(s);
+  TopView view(160, 96);
+  const RenderOptions& o = view.o;
+  Renderer& r = view.r;
   constexpr int kFrames = 10;
   RgbImage first;
   {
@@ -194,10 +215,7 @@ void check_pipelined_mp4(Mp4Input input) {
     EXPECT_EQ(enc.frames(), kFrames);
     enc.close();
   }
-  const std::string count =
-      run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-          "stream=nb_read_frames -of csv=p=0 '" +
-          out.string() + "'");
+  const std::string count = ffprobe(out, "stream=nb_read_frames", "csv=p=0");
   EXPECT_EQ(count, std::to_string(kFrames) + "\n");
   const std::string raw =
       run("ffmpeg -v error -i '" + out.string() + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
@@ -217,16 +235,12 @@ void check_pipelined_mp4(Mp4Input input) {
 }
 
 TEST(RenderVideo, Mp4FromGlRowsIsUprightWithAllFrames) {
-  if (!have_program("ffmpeg") || !have_program("ffprobe"))
-    GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
-  ::unsetenv("USVSIM_FFMPEG");
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
   check_pipelined_mp4(Mp4Input::rgba_bottom_up);
 }
 
 TEST(RenderVideo, Mp4FromYuvPassIsUprightWithAllFrames) {
-  if (!have_program("ffmpeg") || !have_program("ffprobe"))
-    GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
-  ::unsetenv("USVSIM_FFMPEG");
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
   check_pipelined_mp4(Mp4Input::yuv420p);
 }
 
@@ -261,9 +275,9 @@ TEST(RenderVideo, YuvPassIsTheBt601ConversionOfTheFrame) {
   int worst_y = 0, worst_c = 0;
   for (std::size_t y = 0; y < h; ++y)
     for (std::size_t x = 0; x < w; ++x) {
-      const double want =
-          16.0 + 219.0 * (0.299 * px(x, y, 0) + 0.587 * px(x, y, 1) + 0.114 * px(x, y, 2));
-      worst_y = std::max(worst_y, static_cast<int>(std::abs(yuv[w * y + x] - std::lround(want))));
+      const double c[3] = {px(x, y, 0), px(x, y, 1), px(x, y, 2)};
+      worst_y =
+          std::max(worst_y, static_cast<int>(std::abs(yuv[w * y + x] - std::lround(bt601_y(c)))));
     }
   const std::size_t cw = w / 2, chh = h / 2;
   for (std::size_t y = 0; y < chh; ++y)
@@ -272,8 +286,7 @@ TEST(RenderVideo, YuvPassIsTheBt601ConversionOfTheFrame) {
       for (int c = 0; c < 3; ++c)
         m[c] = 0.25 * (px(2 * x, 2 * y, c) + px(2 * x + 1, 2 * y, c) + px(2 * x, 2 * y + 1, c) +
                        px(2 * x + 1, 2 * y + 1, c));
-      const double u = 128.0 + 224.0 * (-0.168736 * m[0] - 0.331264 * m[1] + 0.5 * m[2]);
-      const double v = 128.0 + 224.0 * (0.5 * m[0] - 0.418688 * m[1] - 0.081312 * m[2]);
+      const double u = bt601_u(m), v = bt601_v(m);
       const int du = std::abs(yuv[w * h + cw * y + x] - static_cast<int>(std::lround(u)));
       const int dv =
           std::abs(yuv[w * h + cw * chh + cw * y + x] - static_cast<int>(std::lround(v)));
@@ -306,8 +319,8 @@ TEST(RenderVideo, GlRowsToYuv420pIsBt601) {
   };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const double want =
-          16.0 + 219.0 * (0.299 * px(x, y, 0) + 0.587 * px(x, y, 1) + 0.114 * px(x, y, 2));
+      const double c[3] = {px(x, y, 0), px(x, y, 1), px(x, y, 2)};
+      const double want = bt601_y(c);
       EXPECT_LE(std::abs(yuv[static_cast<std::size_t>(w * y + x)] - want), 1.0) << x << "," << y;
     }
   for (int y = 0; y < h / 2; ++y)
@@ -316,8 +329,7 @@ TEST(RenderVideo, GlRowsToYuv420pIsBt601) {
       for (int c = 0; c < 3; ++c)
         m[c] = 0.25 * (px(2 * x, 2 * y, c) + px(2 * x + 1, 2 * y, c) + px(2 * x, 2 * y + 1, c) +
                        px(2 * x + 1, 2 * y + 1, c));
-      const double u = 128.0 + 224.0 * (-0.168736 * m[0] - 0.331264 * m[1] + 0.5 * m[2]);
-      const double v = 128.0 + 224.0 * (0.5 * m[0] - 0.418688 * m[1] - 0.081312 * m[2]);
+      const double u = bt601_u(m), v = bt601_v(m);
       const std::size_t k = static_cast<std::size_t>((w / 2) * y + x);
       EXPECT_LE(std::abs(yuv[w * h + k] - u), 1.0) << x << "," << y;
       EXPECT_LE(std::abs(yuv[w * h + (w / 2) * (h / 2) + k] - v), 1.0) << x << "," << y;

@@ -7,6 +7,7 @@
 #include <complex>
 #include <string>
 
+#include "support/v2500_like_constants.hpp"
 #include "usvsim/blocks/blocks.hpp"
 
 namespace ub = usvsim::blocks;
@@ -429,18 +430,7 @@ TEST(Config, RangeChecked) {
 // Force limits
 
 TEST(ForceLimits, FromV2500LikeConstants) {
-  usvsim_vessel_constants v{};
-  v.struct_size = sizeof(v);
-  v.n_thrusters = 3;
-  v.mass = 180.0;
-  v.inertia_zz = 100.0;
-  v.y_stern_thruster = 0.30;
-  v.x_bow_thruster = 0.95;
-  v.alpha_stern = 10.0 * ub::kPi / 180.0;
-  v.thrust_max[0] = v.thrust_max[1] = 100.0;
-  v.thrust_min[0] = v.thrust_min[1] = -60.0;
-  v.thrust_max[2] = 25.0;
-  v.thrust_min[2] = -25.0;
+  usvsim_vessel_constants v = usvsim_test::v2500_like_constants();
   const auto l = ub::force_limits(v);
   const double ca = std::cos(v.alpha_stern);
   EXPECT_NEAR(l.fx_max, 200.0 * ca, 1e-12);

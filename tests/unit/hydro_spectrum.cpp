@@ -14,11 +14,8 @@
 namespace {
 
 using namespace usvsim::hydro;
-using usvsim::hydro::kPi;
-using usvsim_test::error_of;
-using usvsim_test::jonswap;
-using usvsim_test::pm;
-constexpr double kG = 9.80665;
+using namespace usvsim_test;  // pm, jonswap, error_of (support/wave_specs.hpp)
+constexpr double kG = kStandardGravity;
 
 // Integral of S over (0, inf) by a fine trapezoid on a geometric grid 0.05 wp .. 100 wp.
 double integrate_spectrum(const WaveSpec& s, double wp) {

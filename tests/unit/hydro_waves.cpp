@@ -20,11 +20,8 @@
 namespace {
 
 using namespace usvsim::hydro;
-using usvsim::hydro::kPi;
-using usvsim_test::error_of;
-using usvsim_test::jonswap;
-using usvsim_test::pm;
-constexpr double kG = 9.80665;
+using namespace usvsim_test;  // pm, jonswap, error_of (support/wave_specs.hpp)
+constexpr double kG = kStandardGravity;
 
 // ---- Douglas table and spectra ---------------------------------------------------------------
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "support/wave_specs.hpp"
 #include "usvsim/hydro/current.hpp"
 #include "usvsim/hydro/rng.hpp"
 #include "usvsim/hydro/wind.hpp"
@@ -15,15 +16,7 @@ namespace {
 
 using namespace usvsim::hydro;
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using usvsim_test::error_of;
 
 // ---- current -------------------------------------------------------------------------------
 

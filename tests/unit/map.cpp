@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "usvsim/clearance.hpp"
 #include "usvsim/hydro/units.hpp"
@@ -147,91 +148,65 @@ TEST(HarbourMap, GeometryHelpers) {
   EXPECT_NEAR(c.where.y, 5.0, 0.1);
 }
 
-TEST(HarbourMap, PolygonWithTwoVerticesIsAnError) {
-  const auto d = first_error("two_vertices.yaml",
-                             "name: bad\n"
-                             "quays:\n"
-                             "  - name: q\n"
-                             "    vertices: [[0, 0], [10, 0]]\n");
-  EXPECT_EQ(d.line, 4);
-  EXPECT_NE(d.message.find("quays[0].vertices"), std::string::npos) << d.str();
-  EXPECT_NE(d.message.find("at least 3"), std::string::npos) << d.str();
+// A bad map: its file name, text, the line of the first diagnostic (0: not checked) and what
+// the message must name.
+struct BadMap {
+  std::string file;
+  std::string text;
+  int line = 0;
+  std::vector<std::string> says;
+};
+
+const std::string kBad = "name: bad\n";
+const std::string kBadRoute = kBad + "quays: []\nroutes:\n  r:\n";
+
+const BadMap kBadMaps[] = {
+    {"two_vertices",
+     kBad + "quays:\n  - name: q\n    vertices: [[0, 0], [10, 0]]\n",
+     4,
+     {"quays[0].vertices", "at least 3"}},
+    {"unknown_key",
+     kBad + "quays:\n  - name: q\n    colour: red\n    vertices: [[0, 0], [10, 0], [10, 10]]\n",
+     4,
+     {"unknown key 'quays[0].colour'"}},
+    {"unknown_top", kBad + "quays: []\nrootes: {}\n", 3, {"rootes"}},
+    {"one_waypoint",
+     kBadRoute + "    speed: 1.4\n    waypoints: [[0, 0]]\n",
+     6,
+     {"routes.r.waypoints", "at least 2"}},
+    {"bad_number",
+     kBadRoute + "    waypoints:\n      - [0, 0]\n      - [10, north]\n",
+     7,
+     {"routes.r.waypoints[1][1]"}},
+    {"bad_speed",
+     kBadRoute + "    speed: -1\n    waypoints: [[0, 0], [1, 0]]\n",
+     5,
+     {"routes.r.speed"}},
+    {"bowtie", kBad + "quays:\n  - vertices: [[0, 0], [10, 10], [10, 0], [0, 10]]\n", 0, {"cross"}},
+    {"reversal",
+     kBadRoute + "    waypoints:\n      - [0, 0]\n      - [10, 0]\n      - [5, 0]\n",
+     7,
+     {"reverses"}},
+    {"collinear", kBad + "quays:\n  - vertices: [[0, 0], [5, 0], [10, 0]]\n", 0, {"degenerate"}},
+    {"no_name", "quays: []\n", 0, {"name"}},
+};
+
+class BadMapFile : public ::testing::TestWithParam<BadMap> {};
+
+// Each bad map is refused with its first diagnostic at the offending line, naming the key.
+TEST_P(BadMapFile, IsAnErrorNamingTheKey) {
+  const BadMap& b = GetParam();
+  const auto d = first_error(b.file + ".yaml", b.text);
+  if (b.line > 0) {
+    EXPECT_EQ(d.line, b.line) << d.str();
+  }
+  for (const auto& part : b.says) {
+    EXPECT_NE(d.message.find(part), std::string::npos) << d.str();
+  }
 }
 
-TEST(HarbourMap, UnknownKeyIsAnError) {
-  const auto d = first_error("unknown_key.yaml",
-                             "name: bad\n"
-                             "quays:\n"
-                             "  - name: q\n"
-                             "    colour: red\n"
-                             "    vertices: [[0, 0], [10, 0], [10, 10]]\n");
-  EXPECT_EQ(d.line, 4);
-  EXPECT_NE(d.message.find("unknown key 'quays[0].colour'"), std::string::npos) << d.str();
-  const auto d2 = first_error("unknown_top.yaml",
-                              "name: bad\n"
-                              "quays: []\n"
-                              "rootes: {}\n");
-  EXPECT_EQ(d2.line, 3);
-  EXPECT_NE(d2.message.find("rootes"), std::string::npos) << d2.str();
-}
-
-TEST(HarbourMap, RouteWithOneWaypointIsAnError) {
-  const auto d = first_error("one_waypoint.yaml",
-                             "name: bad\n"
-                             "quays: []\n"
-                             "routes:\n"
-                             "  r:\n"
-                             "    speed: 1.4\n"
-                             "    waypoints: [[0, 0]]\n");
-  EXPECT_EQ(d.line, 6);
-  EXPECT_NE(d.message.find("routes.r.waypoints"), std::string::npos) << d.str();
-  EXPECT_NE(d.message.find("at least 2"), std::string::npos) << d.str();
-}
-
-TEST(HarbourMap, OtherBadValuesNameTheirKey) {
-  const auto d = first_error("bad_number.yaml",
-                             "name: bad\n"
-                             "quays: []\n"
-                             "routes:\n"
-                             "  r:\n"
-                             "    waypoints:\n"
-                             "      - [0, 0]\n"
-                             "      - [10, north]\n");
-  EXPECT_EQ(d.line, 7);
-  EXPECT_NE(d.message.find("routes.r.waypoints[1][1]"), std::string::npos) << d.str();
-  const auto d2 = first_error("bad_speed.yaml",
-                              "name: bad\n"
-                              "quays: []\n"
-                              "routes:\n"
-                              "  r:\n"
-                              "    speed: -1\n"
-                              "    waypoints: [[0, 0], [1, 0]]\n");
-  EXPECT_EQ(d2.line, 5);
-  EXPECT_NE(d2.message.find("routes.r.speed"), std::string::npos) << d2.str();
-  const auto d3 = first_error("bowtie.yaml",
-                              "name: bad\n"
-                              "quays:\n"
-                              "  - vertices: [[0, 0], [10, 10], [10, 0], [0, 10]]\n");
-  EXPECT_NE(d3.message.find("cross"), std::string::npos) << d3.str();
-  const auto d4 = first_error("reversal.yaml",
-                              "name: bad\n"
-                              "quays: []\n"
-                              "routes:\n"
-                              "  r:\n"
-                              "    waypoints:\n"
-                              "      - [0, 0]\n"
-                              "      - [10, 0]\n"
-                              "      - [5, 0]\n");
-  EXPECT_EQ(d4.line, 7);
-  EXPECT_NE(d4.message.find("reverses"), std::string::npos) << d4.str();
-  const auto d6 = first_error("collinear.yaml",
-                              "name: bad\n"
-                              "quays:\n"
-                              "  - vertices: [[0, 0], [5, 0], [10, 0]]\n");
-  EXPECT_NE(d6.message.find("degenerate"), std::string::npos) << d6.str();
-  const auto d5 = first_error("no_name.yaml", "quays: []\n");
-  EXPECT_NE(d5.message.find("name"), std::string::npos) << d5.str();
-}
+INSTANTIATE_TEST_SUITE_P(HarbourMap, BadMapFile, ::testing::ValuesIn(kBadMaps),
+                         [](const auto& c) { return c.param.file; });
 
 TEST(HarbourMap, MissingFileIsAnError) {
   const fs::path p = fs::path(USVSIM_TEST_TMP) / "does_not_exist.yaml";
