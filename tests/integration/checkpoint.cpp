@@ -21,6 +21,7 @@
 
 #include "support/cli.hpp"
 #include "support/fixtures.hpp"
+#include "support/same_run.hpp"
 
 namespace {
 
@@ -54,23 +55,7 @@ usvsim::RunResult run_out(usvsim::Simulation& sim) {
   return sim.finish();
 }
 
-// Every metric, compared as exact doubles (the restored run must be the same computation).
-void expect_same_metrics(const usvsim::RunResult& a, const usvsim::RunResult& b) {
-  EXPECT_EQ(a.sim_time_s, b.sim_time_s);
-  EXPECT_EQ(a.metrics.rms_xte_m, b.metrics.rms_xte_m);
-  EXPECT_EQ(a.metrics.max_xte_m, b.metrics.max_xte_m);
-  EXPECT_EQ(a.metrics.motor_Ah, b.metrics.motor_Ah);
-  EXPECT_EQ(a.metrics.total_Ah, b.metrics.total_Ah);
-  EXPECT_EQ(a.metrics.motor_Wh, b.metrics.motor_Wh);
-  EXPECT_EQ(a.metrics.total_Wh, b.metrics.total_Wh);
-  EXPECT_EQ(a.metrics.completion_time_s, b.metrics.completion_time_s);
-  EXPECT_EQ(a.metrics.control_effort_Ns, b.metrics.control_effort_Ns);
-  EXPECT_EQ(a.metrics.path_time_s, b.metrics.path_time_s);
-  EXPECT_EQ(a.metrics.saturation_fraction, b.metrics.saturation_fraction);
-  EXPECT_EQ(a.metrics.collisions, b.metrics.collisions);
-  EXPECT_EQ(a.completed, b.completed);
-  EXPECT_EQ(a.failed, b.failed);
-}
+using usvsim_test::expect_same_metrics;  // the restored run must be the same computation
 
 struct Case {
   const char* scenario;

@@ -16,6 +16,7 @@
 
 #include "support/cli.hpp"
 #include "support/fixtures.hpp"
+#include "support/same_run.hpp"
 
 namespace {
 
@@ -117,12 +118,7 @@ TEST(PluginConfig, NoKeysSetRunsExactlyAsEveryKeySetToItsTableDefault) {
     const auto b = run_with(model, usvsim::ControllerPlugin::load(name, all));
     ASSERT_FALSE(a.failed) << a.failure_reason;
     ASSERT_FALSE(b.failed) << b.failure_reason << " with " << all;
-    EXPECT_EQ(a.metrics.rms_xte_m, b.metrics.rms_xte_m);
-    EXPECT_EQ(a.metrics.max_xte_m, b.metrics.max_xte_m);
-    EXPECT_EQ(a.metrics.motor_Ah, b.metrics.motor_Ah);
-    EXPECT_EQ(a.metrics.control_effort_Ns, b.metrics.control_effort_Ns);
-    EXPECT_EQ(a.metrics.saturation_fraction, b.metrics.saturation_fraction);
-    EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+    usvsim_test::expect_same_metrics(a, b);
     // heading.kp (pid) / heading.wo (adrc, adrc_model) at 1.1 x its default.
     usvsim::PluginConfigKeys off = *keys;
     for (usvsim::PluginConfigKey& k : off) {

@@ -308,20 +308,21 @@ Verification verify(
 // with semi-implicit Euler at dt = 0.01 s against RK4. Each is a few percent of the forces;
 // integrated over a minute of manoeuvring they move the tracks apart by a few percent of the
 // distance, as in the paper's own verification figure.
-TEST_P(BothVessels, CalmWaterVerificationZigZag) {
-  const hydro::VesselParams& v = vessel(GetParam());
-  const Verification r = verify(v, zigzag, 60.0, 0.01);
-  std::cout << v.name << " zig-zag: rms " << r.rms << " m, max " << r.max_err << " m, distance "
-            << r.distance << " m, heading rms " << r.heading_rms_deg << " deg\n";
+void expect_verified(const hydro::VesselParams& v,
+                     std::vector<double> (*program)(const hydro::VesselParams&, double),
+                     const char* name) {
+  const Verification r = verify(v, program, 60.0, 0.01);
+  std::cout << v.name << " " << name << ": rms " << r.rms << " m, max " << r.max_err
+            << " m, distance " << r.distance << " m, heading rms " << r.heading_rms_deg << " deg\n";
   EXPECT_LE(r.rms, 0.10 * r.distance);
 }
 
+TEST_P(BothVessels, CalmWaterVerificationZigZag) {
+  expect_verified(vessel(GetParam()), zigzag, "zig-zag");
+}
+
 TEST_P(BothVessels, CalmWaterVerificationSpin) {
-  const hydro::VesselParams& v = vessel(GetParam());
-  const Verification r = verify(v, spin, 60.0, 0.01);
-  std::cout << v.name << " spin: rms " << r.rms << " m, max " << r.max_err << " m, distance "
-            << r.distance << " m, heading rms " << r.heading_rms_deg << " deg\n";
-  EXPECT_LE(r.rms, 0.10 * r.distance);
+  expect_verified(vessel(GetParam()), spin, "spin");
 }
 
 TEST(VesselPhysics, SameInputsGiveBitwiseIdenticalTrajectories) {

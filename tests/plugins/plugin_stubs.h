@@ -1,5 +1,6 @@
 /* Shared by the C test plugins (test_plugin.c, test_plugin_realised.c, faulty_plugin.c): the
- * create, destroy and reset of a controller with one static instance and nothing to reset.
+ * create, destroy and reset of a controller with one static instance and nothing to reset,
+ * and the export of its descriptor.
  * test_plugin_abi10.c keeps its own: it is built against a frozen copy of the ABI 1.0 structs. */
 #ifndef USVSIM_TESTS_PLUGIN_STUBS_H
 #define USVSIM_TESTS_PLUGIN_STUBS_H
@@ -27,5 +28,13 @@ static inline int stub_reset(void* self, uint64_t seed, char* err, size_t err_le
   (void)err_len;
   return USVSIM_OK;
 }
+
+/* Exports usvsim_controller_get, giving &DESC to any host (written without a trailing ';'). */
+#define STUB_EXPORT_DESCRIPTOR(DESC)                                              \
+  USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get( \
+      uint32_t host_abi_version) {                                                \
+    (void)host_abi_version;                                                       \
+    return &(DESC);                                                               \
+  }
 
 #endif

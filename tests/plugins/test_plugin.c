@@ -111,8 +111,4 @@ static const usvsim_controller_descriptor g_descriptor = {
     NULL};
 #endif
 
-USVSIM_PLUGIN_EXPORT const usvsim_controller_descriptor* usvsim_controller_get(
-    uint32_t host_abi_version) {
-  (void)host_abi_version;
-  return &g_descriptor;
-}
+STUB_EXPORT_DESCRIPTOR(g_descriptor)
