@@ -10,20 +10,20 @@
 namespace usvsim_test {
 
 inline usvsim_vessel_constants v2500_like_constants() {
-  usvsim_vessel_constants v{};
-  v.struct_size = sizeof(v);
-  v.n_thrusters = 3;
-  v.mass = 180.0;
-  v.inertia_zz = 100.0;
-  v.length = 2.5;
-  v.x_bow_thruster = 0.95;
-  v.y_stern_thruster = 0.30;
-  v.alpha_stern = 10.0 * std::numbers::pi / 180.0;
-  v.thrust_max[0] = v.thrust_max[1] = 100.0;
-  v.thrust_min[0] = v.thrust_min[1] = -60.0;
-  v.thrust_max[2] = 25.0;
-  v.thrust_min[2] = -25.0;
-  return v;
+  return usvsim_vessel_constants{.struct_size = sizeof(usvsim_vessel_constants),
+                                 .n_thrusters = 3,
+                                 .mass = 180.0,
+                                 .inertia_zz = 100.0,
+                                 .length = 2.5,
+                                 .x_bow_thruster = 0.95,
+                                 .y_stern_thruster = 0.30,
+                                 .alpha_stern = 10.0 * std::numbers::pi / 180.0,
+                                 .thrust_max = {100.0, 100.0, 25.0},
+                                 .thrust_min = {-60.0, -60.0, -25.0},
+                                 .x_cg = 0.0,
+                                 .added_mass_surge = 0.0,
+                                 .added_mass_sway = 0.0,
+                                 .added_inertia_yaw = 0.0};
 }
 
 }  // namespace usvsim_test

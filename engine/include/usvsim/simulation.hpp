@@ -83,18 +83,14 @@ struct RunResult {
 // Python result always.
 template <class F>
 void for_each_summary_field(const RunResult& r, F&& f, bool with_path_time = false) {
-  f("scenario", r.scenario);
-  f("controller", r.controller);
-  f("seed", r.seed);
-  f("sim_time_s", r.sim_time_s);
-  f("wall_time_s", r.wall_time_s);
+  // What ran and for how long, the metrics, and how it ended (a group a statement).
+  f("scenario", r.scenario), f("controller", r.controller), f("seed", r.seed);
+  f("sim_time_s", r.sim_time_s), f("wall_time_s", r.wall_time_s);
   f("real_time_factor", r.real_time_factor);
   for_each_scalar_metric(r.metrics, f);
   if (with_path_time) f("path_time_s", r.metrics.path_time_s);
-  f("saturation_fraction", r.metrics.saturation_fraction);
-  f("collisions", r.metrics.collisions);
-  f("completed", r.completed);
-  f("failed", r.failed);
+  f("saturation_fraction", r.metrics.saturation_fraction), f("collisions", r.metrics.collisions);
+  f("completed", r.completed), f("failed", r.failed);
 }
 
 class Simulation {
