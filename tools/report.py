@@ -25,7 +25,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-COLOURS = {"adrc": "#1f77b4", "pid": "#d62728", "adrc_model": "#2ca02c"}
+COLOURS = {"adrc": "#1f77b4", "pid": "#d62728", "adrc_model": "#2ca02c", "adrc_prefilter": "#9467bd"}
+# Controllers without a colour of their own get the next unused one, so that no two share one
+# (matplotlib's default cycle would give a fifth controller ADRC's blue).
+_SPARE = ["#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"]
+
+
+def colour(name):
+    if name not in COLOURS:
+        used = set(COLOURS.values())
+        free = [c for c in _SPARE if c not in used]
+        COLOURS[name] = free[0] if free else _SPARE[len(COLOURS) % len(_SPARE)]
+    return COLOURS[name]
 # Controllers with ADRC's disturbance-estimate diagnostics (surge.z2, heading.z3, lateral.z3).
 ESO_CONTROLLERS = ("adrc", "adrc_model")
 
@@ -64,7 +75,7 @@ def bar_figure(summary, metric, ylabel, title, out):
             hi.append(float(row[metric + "_max"]) - m if row else 0)
         x = np.arange(len(cases)) + (j - (len(ctrls) - 1) / 2) * width
         ax.bar(x, means, width, yerr=[lo, hi], capsize=4, label=c.upper(),
-               color=COLOURS.get(c, None))
+               color=colour(c))
     ax.set_xticks(np.arange(len(cases)))
     ax.set_xticklabels(cases)
     ax.set_ylabel(ylabel)
@@ -113,7 +124,7 @@ def trajectories(bench, results, cases, ctrls, out):
             tel = os.path.join(run_dir, "telemetry.csv")
             if os.path.exists(tel):
                 t = read_columns(tel)
-                ax.plot(t["y[m]"], t["x[m]"], lw=1.2, label=c.upper(), color=COLOURS.get(c))
+                ax.plot(t["y[m]"], t["x[m]"], lw=1.2, label=c.upper(), color=colour(c))
         ax.set_aspect("equal")
         ax.set_xlabel("east y [m]")
         ax.set_ylabel("north x [m]")
@@ -149,7 +160,7 @@ def z3_figure(bench, results, cases, ctrls, out):
         names = {n.split("[")[0]: n for n in t}
         for ax, (ch, label) in zip(axes, chans):
             if ch in names:
-                ax.plot(t["t[s]"], t[names[ch]], lw=0.8, label=c.upper(), color=COLOURS.get(c))
+                ax.plot(t["t[s]"], t[names[ch]], lw=0.8, label=c.upper(), color=colour(c))
                 ax.set_ylabel(label, fontsize=8)
                 drawn = True
     axes[0].set_title(f"Disturbance estimates, case {case}" if drawn
@@ -175,7 +186,7 @@ def pareto_figure(results, cases, ctrls, out):
                 continue
             ah = [float(r[energy_key(r)]) for r in rows]
             xte = [float(r["rms_xte_m"]) for r in rows]
-            ax.plot(ah, xte, "o", ms=5, alpha=0.8, label=c.upper(), color=COLOURS.get(c))
+            ax.plot(ah, xte, "o", ms=5, alpha=0.8, label=c.upper(), color=colour(c))
         ax.set_title(case)
         ax.set_xlabel("motor energy [Ah]")
         ax.grid(alpha=0.3)
@@ -206,9 +217,9 @@ def paired_figure(stats_rows, out):
                 if r["change_ci95_lo_pct"]:
                     lo, hi = float(r["change_ci95_lo_pct"]), float(r["change_ci95_hi_pct"])
                     ax.errorbar(m, y, xerr=[[m - lo], [hi - m]], fmt="o", capsize=4,
-                                color=COLOURS.get(c), label=c.upper() if i == 0 else None)
+                                color=colour(c), label=c.upper() if i == 0 else None)
                 else:
-                    ax.plot(m, y, "o", color=COLOURS.get(c), label=c.upper() if i == 0 else None)
+                    ax.plot(m, y, "o", color=colour(c), label=c.upper() if i == 0 else None)
                 p = r["p_paired_t"]
                 ax.annotate(f"p={float(p):.2g}" if p else "", (m, y), textcoords="offset points",
                             xytext=(0, 7), ha="center", fontsize=7)
