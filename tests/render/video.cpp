@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -146,12 +148,74 @@ TEST(RenderVideo, PipelinedReadBackIsReadRgbOneFrameLate) {
   for (std::size_t k = 1; k < want.size(); ++k) EXPECT_NE(want[k].data, want[k - 1].data) << k;
 }
 
-// The pipelined read-back through ffmpeg (GL's RGBA rows, or the YUV pass' planes): the frame
-// count, and the picture upright: the decoded first frame is close to read_rgb()'s (H.264 at
-// crf 23 is lossy, a mean error of a few levels) and much closer than to the same frame upside
-// down.
-void check_pipelined_mp4(Mp4Input input) {
-  const bool yuv = input == Mp4Input::yuv420p;
+// read_rgba_into: the frame just drawn, byte for byte read_rgb()'s pixels as GL's RGBA rows
+// (bottom first), into the caller's memory; a wrong size is rejected. On Mesa's CPU
+// rasterisers (what the render tests run on here) reads_wait_for_frame() says so.
+TEST(RenderVideo, ReadRgbaIntoIsReadRgbBottomUp) {
+  RenderOptions o;
+  o.width = 96;
+  o.height = 64;
+  o.camera.mode = CameraMode::top;
+  Renderer r(o);
+  StaticScene s;
+  s.vessel = test::test_vessel();
+  r.set_scene(s);
+  const auto w = static_cast<std::size_t>(o.width), h = static_cast<std::size_t>(o.height);
+  std::vector<std::uint8_t> got(r.rgba_bytes(), 7);
+  for (int k = 0; k < 3; ++k) {
+    FrameInput in;
+    in.pose.yaw = 0.5 * k;
+    in.pose.p_NB = {1.0 * k, -0.5, 0.0};
+    r.draw(in);
+    r.read_rgba_into(got.data(), got.size());
+    const RgbImage want = r.read_rgb();
+    long differ = 0;
+    for (std::size_t y = 0; y < h; ++y)
+      for (std::size_t x = 0; x < w; ++x) {
+        const std::uint8_t* g = &got[4 * (w * (h - 1 - y) + x)];
+        for (std::size_t c = 0; c < 3; ++c) differ += g[c] != want.data[3 * (w * y + x) + c];
+      }
+    EXPECT_EQ(differ, 0) << "frame " << k;
+  }
+  EXPECT_THROW(r.read_rgba_into(got.data(), got.size() - 4), std::invalid_argument);
+  const std::string who = r.context().description();
+  const bool cpu =
+      who.find("llvmpipe") != std::string::npos || who.find("softpipe") != std::string::npos;
+  EXPECT_EQ(r.reads_wait_for_frame(), cpu) << who;
+}
+
+// The MP4 at `out` has `frames` frames and its first is upright: close to `first` (H.264 at
+// crf 23 is lossy, a mean error of a few levels) and much closer than to `first` upside down.
+void expect_upright_mp4(const std::filesystem::path& out, const RgbImage& first, int frames) {
+  const std::string count =
+      run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+          "stream=nb_read_frames -of csv=p=0 '" +
+          out.string() + "'");
+  EXPECT_EQ(count, std::to_string(frames) + "\n");
+  const std::string raw =
+      run("ffmpeg -v error -i '" + out.string() + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
+  ASSERT_EQ(raw.size(), first.data.size());
+  const auto w = static_cast<std::size_t>(first.width), h = static_cast<std::size_t>(first.height);
+  double upright = 0.0, flipped = 0.0;
+  for (std::size_t y = 0; y < h; ++y)
+    for (std::size_t i = 0; i < 3 * w; ++i) {
+      const int v = static_cast<unsigned char>(raw[3 * w * y + i]);
+      upright += std::abs(v - first.data[3 * w * y + i]);
+      flipped += std::abs(v - first.data[3 * w * (h - 1 - y) + i]);
+    }
+  upright /= static_cast<double>(raw.size());
+  flipped /= static_cast<double>(raw.size());
+  EXPECT_LT(upright, 6.0);
+  EXPECT_GT(flipped, 2.0 * upright + 2.0) << "upright " << upright;
+}
+
+// How the frames reach the encoder: pipelined GL rows or YUV pass' planes, or GL's rows read
+// straight into the encoder's queue (read_rgba_into through push_rgba_bottom_up's fill).
+enum class Path { gl_rows, yuv_pass, into_queue };
+
+// A 10-frame clip through ffmpeg by `path`: the frame count and the picture upright.
+void check_pipelined_mp4(Path path) {
+  const bool yuv = path == Path::yuv_pass;
   const auto out = test::tmp_dir() / (yuv ? "yuv.mp4" : "gl_rows.mp4");
   RenderOptions o;
   o.width = 160;
@@ -165,7 +229,7 @@ void check_pipelined_mp4(Mp4Input input) {
   RgbImage first;
   {
     Mp4Options mo;
-    mo.input = input;
+    mo.input = yuv ? Mp4Input::yuv420p : Mp4Input::rgba_bottom_up;
     Mp4Encoder enc(out, o.width, o.height, 10.0, mo);
     EXPECT_THROW(enc.push(RgbImage(o.width, o.height)), std::invalid_argument);
     for (int k = 0; k < kFrames; ++k) {
@@ -175,7 +239,9 @@ void check_pipelined_mp4(Mp4Input input) {
       in.pose.p_NB = {2.0, -3.0, 0.0};  // off centre: the picture is not symmetric
       r.draw(in);
       if (k == 0) first = r.read_rgb();
-      if (yuv) {
+      if (path == Path::into_queue) {
+        enc.push_rgba_bottom_up([&](std::uint8_t* p, std::size_t n) { r.read_rgba_into(p, n); });
+      } else if (yuv) {
         if (const std::uint8_t* p = r.read_yuv420p_pipelined())
           enc.push_yuv420p(p, r.yuv420p_bytes());
       } else if (const std::uint8_t* p = r.read_rgba_pipelined()) {
@@ -190,44 +256,36 @@ void check_pipelined_mp4(Mp4Input input) {
     } else {
       if (const std::uint8_t* p = r.read_rgba_drain()) enc.push_rgba_bottom_up(p, r.rgba_bytes());
       EXPECT_THROW(enc.push_rgba_bottom_up(first.data.data(), 7), std::invalid_argument);
+      // A fill that throws queues nothing (the count below stays kFrames).
+      EXPECT_THROW(enc.push_rgba_bottom_up(
+                       [](std::uint8_t*, std::size_t) { throw std::runtime_error("no frame"); }),
+                   std::runtime_error);
     }
     EXPECT_EQ(enc.frames(), kFrames);
     enc.close();
   }
-  const std::string count =
-      run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-          "stream=nb_read_frames -of csv=p=0 '" +
-          out.string() + "'");
-  EXPECT_EQ(count, std::to_string(kFrames) + "\n");
-  const std::string raw =
-      run("ffmpeg -v error -i '" + out.string() + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
-  ASSERT_EQ(raw.size(), first.data.size());
-  const auto w = static_cast<std::size_t>(o.width), h = static_cast<std::size_t>(o.height);
-  double upright = 0.0, flipped = 0.0;
-  for (std::size_t y = 0; y < h; ++y)
-    for (std::size_t i = 0; i < 3 * w; ++i) {
-      const int v = static_cast<unsigned char>(raw[3 * w * y + i]);
-      upright += std::abs(v - first.data[3 * w * y + i]);
-      flipped += std::abs(v - first.data[3 * w * (h - 1 - y) + i]);
-    }
-  upright /= static_cast<double>(raw.size());
-  flipped /= static_cast<double>(raw.size());
-  EXPECT_LT(upright, 6.0);
-  EXPECT_GT(flipped, 2.0 * upright + 2.0) << "upright " << upright;
+  expect_upright_mp4(out, first, kFrames);
 }
 
 TEST(RenderVideo, Mp4FromGlRowsIsUprightWithAllFrames) {
   if (!have_program("ffmpeg") || !have_program("ffprobe"))
     GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
   ::unsetenv("USVSIM_FFMPEG");
-  check_pipelined_mp4(Mp4Input::rgba_bottom_up);
+  check_pipelined_mp4(Path::gl_rows);
 }
 
 TEST(RenderVideo, Mp4FromYuvPassIsUprightWithAllFrames) {
   if (!have_program("ffmpeg") || !have_program("ffprobe"))
     GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
   ::unsetenv("USVSIM_FFMPEG");
-  check_pipelined_mp4(Mp4Input::yuv420p);
+  check_pipelined_mp4(Path::yuv_pass);
+}
+
+TEST(RenderVideo, Mp4FromGlRowsReadIntoTheQueueIsUprightWithAllFrames) {
+  if (!have_program("ffmpeg") || !have_program("ffprobe"))
+    GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
+  ::unsetenv("USVSIM_FFMPEG");
+  check_pipelined_mp4(Path::into_queue);
 }
 
 // The YUV pass against the same conversion done here in double from read_rgb()'s frame

@@ -152,43 +152,63 @@ Mp4Options mp4_options(Mp4Input input) {
   return o;
 }
 
-// Draw + read back + H.264 encoding by ffmpeg, as `usvsim render --out x.mp4` does it: the
-// read-back pipelined through pixel buffer objects (frame k drawn while k - 1 is read back),
-// GL's RGBA rows handed to a writer thread that converts them to yuv420p for ffmpeg (in its
-// own process). 300 frames (10 s of video) per run, including ffmpeg's start and final flush.
-// Arg: MSAA samples.
-void BM_RenderAndEncode(benchmark::State& state) {
-  Renderer r(options(static_cast<int>(state.range(0))));
+// Draw + read back + H.264 encoding by ffmpeg, as `usvsim render --out x.mp4` does it: GL's
+// RGBA rows handed to a writer thread that converts them to yuv420p for ffmpeg (in its own
+// process); on llvmpipe (Renderer::reads_wait_for_frame) read synchronously straight into the
+// encoder's queue slot, else pipelined through pixel buffer objects (frame k drawn while
+// k - 1 is read back). 300 frames (10 s of video) per run, including ffmpeg's start and final
+// flush. Counters per frame: draw_ms (draw(): llvmpipe bins the scene on this thread), read_ms
+// (the read-back: on llvmpipe it waits for the rasteriser threads to finish the frame, then
+// copies it), push_ms (queueing: the copy out of the pixel buffer object, waits for a slot).
+void encode_frames(benchmark::State& state, int samples, bool force_pbo) {
+  Renderer r(options(samples));
   r.set_scene(bench_scene());
   Run run;
   const auto out = std::filesystem::temp_directory_path() / "usvsim_bench_render.mp4";
   for (int k = 0; k < 5; ++k) r.draw(run.frame(k, 30.0)), (void)r.read_rgb();
+  const bool direct = !force_pbo && r.reads_wait_for_frame();
   using clock = std::chrono::steady_clock;
-  clock::duration t_draw{}, t_read{}, t_push{};
+  clock::duration t_draw{}, t_read{}, t_push{}, last_read{};
+  auto read_into = [&](std::uint8_t* slot, std::size_t n) {
+    const auto t0 = clock::now();
+    r.read_rgba_into(slot, n);
+    last_read = clock::now() - t0;
+  };
   for (auto _ : state) {
     Mp4Encoder enc(out, 1280, 720, 30.0, mp4_options(Mp4Input::rgba_bottom_up));
     for (int k = 0; k < 300; ++k) {
       const auto t0 = clock::now();
       r.draw(run.frame(k, 30.0));
       const auto t1 = clock::now();
+      t_draw += t1 - t0;
+      if (direct) {
+        enc.push_rgba_bottom_up(read_into);
+        t_read += last_read;
+        t_push += clock::now() - t1 - last_read;
+        continue;
+      }
       const std::uint8_t* prev = r.read_rgba_pipelined();
       const auto t2 = clock::now();
       if (prev != nullptr) enc.push_rgba_bottom_up(prev, r.rgba_bytes());
-      t_draw += t1 - t0;
       t_read += t2 - t1;
       t_push += clock::now() - t2;
     }
-    if (const std::uint8_t* last = r.read_rgba_drain())
+    if (const std::uint8_t* last = direct ? nullptr : r.read_rgba_drain())
       enc.push_rgba_bottom_up(last, r.rgba_bytes());
     enc.close();
   }
-  state.counters["fps"] = benchmark::Counter(300.0 * static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
   const double n = 300.0 * static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
   state.counters["draw_ms"] = std::chrono::duration<double, std::milli>(t_draw).count() / n;
   state.counters["read_ms"] = std::chrono::duration<double, std::milli>(t_read).count() / n;
   state.counters["push_ms"] = std::chrono::duration<double, std::milli>(t_push).count() / n;
+  state.SetLabel(direct ? "read into the queue" : "pixel buffer objects");
   std::filesystem::remove(out);
+}
+
+// Arg: MSAA samples.
+void BM_RenderAndEncode(benchmark::State& state) {
+  encode_frames(state, static_cast<int>(state.range(0)), false);
 }
 BENCHMARK(BM_RenderAndEncode)
     ->Arg(0)
@@ -196,6 +216,11 @@ BENCHMARK(BM_RenderAndEncode)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+// The same, always through the pixel buffer objects (the GPU path; on llvmpipe the one before
+// session 7 of issue 17), to compare.
+void BM_RenderAndEncodePbo(benchmark::State& state) { encode_frames(state, 0, true); }
+BENCHMARK(BM_RenderAndEncodePbo)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // The same with the frame converted to YUV 4:2:0 by the renderer's shader pass and handed to
 // ffmpeg as it is (read_yuv420p_pipelined): slower than the above on llvmpipe, whose texture

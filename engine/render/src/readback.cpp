@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "renderer_impl.hpp"
@@ -144,6 +145,27 @@ std::vector<float> Renderer::read_depth() {
   for (std::size_t y = 0; y < h; ++y)
     std::copy_n(raw.data() + w * (h - 1 - y), w, out.data() + w * y);
   return out;
+}
+
+void Renderer::read_rgba_into(std::uint8_t* dst, std::size_t bytes) {
+  Impl& d = *impl_;
+  const GlApi& gl = *d.gl;
+  if (bytes != d.rgba_bytes())
+    throw std::invalid_argument("Renderer::read_rgba_into: " + std::to_string(bytes) +
+                                " bytes, the frame has " + std::to_string(d.rgba_bytes()));
+  d.unmap();
+  d.resolve();
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, d.fbo);
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.ReadPixels(0, 0, d.w, d.h, GL_RGBA, GL_UNSIGNED_BYTE, dst);  // Mesa: a memcpy per row
+  gl.check("Renderer::read_rgba_into");
+}
+
+bool Renderer::reads_wait_for_frame() const {
+  const GLubyte* s = impl_->gl->GetString(GL_RENDERER);
+  const std::string r = s != nullptr ? reinterpret_cast<const char*>(s) : "";
+  return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos;
 }
 
 const std::uint8_t* Renderer::read_rgba_pipelined() { return impl_->read_pipelined(false); }

@@ -209,12 +209,14 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
   const RenderOptions ro = render_options(model, scene, opts);
   Renderer renderer(ro);
   renderer.set_scene(scene);
-  // Video alone: GL's rows go to the encoder as read back, one frame behind the drawing (pixel
-  // buffer objects), so drawing frame k overlaps reading back k - 1 and encoding before it;
-  // the encoder's thread converts them to yuv420p. (Not the renderer's YUV pass: on llvmpipe
-  // its texture fetches cost more than that conversion, tools/bench/render.cpp.) With PNG
-  // frames too, each frame is read back (flipped, RGB) once for both.
+  // Video alone: GL's rows go to the encoder as read back and its thread converts them to
+  // yuv420p while the next frames are drawn. On a GPU they are read one frame behind the
+  // drawing (pixel buffer objects); on llvmpipe, whose reads wait for the frame all the same,
+  // straight into the encoder's queue (one copy less). (Not the renderer's YUV pass: on
+  // llvmpipe its texture fetches cost more than the conversion, tools/bench/render.cpp.) With
+  // PNG frames too, each frame is read back (flipped, RGB) once for both.
   const bool pipelined = !opts.mp4.empty() && opts.frames.empty();
+  const bool direct = pipelined && renderer.reads_wait_for_frame();
   std::optional<Mp4Encoder> enc;
   if (!opts.mp4.empty()) {
     Mp4Options mo = opts.mp4_options;
@@ -222,7 +224,11 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
     enc.emplace(opts.mp4, ro.width, ro.height, opts.fps, mo);
   }
   auto push = [&](const std::uint8_t* p) {  // a pipelined frame (nullptr: none yet)
-    if (p != nullptr) enc->push_rgba_bottom_up(p, renderer.rgba_bytes());
+    if (direct)
+      enc->push_rgba_bottom_up(
+          [&](std::uint8_t* s, std::size_t n) { renderer.read_rgba_into(s, n); });
+    else if (p != nullptr)
+      enc->push_rgba_bottom_up(p, renderer.rgba_bytes());
   };
   if (!opts.frames.empty()) std::filesystem::create_directories(opts.frames);
 
@@ -255,7 +261,7 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
     in.hud.case_name = spec.name;
     renderer.draw(in);
     if (pipelined) {
-      push(renderer.read_rgba_pipelined());
+      push(direct ? nullptr : renderer.read_rgba_pipelined());
     } else {
       const RgbImage& img = renderer.read_rgb();
       if (enc) enc->push(img);
@@ -270,7 +276,7 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
     ++res.frames;
     if (opts.progress) opts.progress(res.frames, in.t);
   }
-  if (pipelined) push(renderer.read_rgba_drain());
+  if (pipelined && !direct) push(renderer.read_rgba_drain());
   if (enc) enc->close();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;

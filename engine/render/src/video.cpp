@@ -385,8 +385,17 @@ void Mp4Encoder::push_rgba_bottom_up(const std::uint8_t* rgba, std::size_t bytes
     throw std::invalid_argument("MP4 RGBA frame has " + std::to_string(bytes) +
                                 " bytes, the video " + std::to_string(d.width) + "x" +
                                 std::to_string(d.height) + " needs " + std::to_string(want));
+  push_rgba_bottom_up([&](std::uint8_t* slot, std::size_t n) { std::memcpy(slot, rgba, n); });
+}
+
+void Mp4Encoder::push_rgba_bottom_up(const std::function<void(std::uint8_t*, std::size_t)>& fill) {
+  Impl& d = *impl_;
+  if (d.closed) throw std::runtime_error("Mp4Encoder::push after close");
+  if (d.input != Mp4Input::rgba_bottom_up)
+    throw std::invalid_argument(
+        "Mp4Encoder::push_rgba_bottom_up: this encoder takes another input");
   std::vector<std::uint8_t>& slot = d.acquire();
-  std::memcpy(slot.data(), rgba, bytes);
+  fill(slot.data(), slot.size());  // throws: the slot stays ours, next_push unchanged
   d.release();
   ++frames_;
 }

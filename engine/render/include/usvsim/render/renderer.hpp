@@ -113,6 +113,16 @@ class Renderer {
   const std::uint8_t* read_rgba_drain();
   std::size_t rgba_bytes() const;
 
+  // The last frame as read_rgba_pipelined() gives it (GL's RGBA rows, bottom row first),
+  // read synchronously straight into dst, rgba_bytes() bytes (else std::invalid_argument):
+  // one copy, no pixel buffer object. For video where reads_wait_for_frame(): there a read
+  // into a buffer object waits for the frame all the same and the pipelined path only adds
+  // the copy out of the buffer (Mp4Encoder::push_rgba_bottom_up takes a fill function).
+  void read_rgba_into(std::uint8_t* dst, std::size_t bytes);
+  // Whether the context rasterises on the CPU (Mesa's llvmpipe or softpipe): a read, into a
+  // buffer object or not, then waits for the frame (llvmpipe rasterises each flush at once).
+  bool reads_wait_for_frame() const;
+
   // The same pipelined read-back converted to YUV 4:2:0 on the GL side (a shader pass): the
   // bytes ffmpeg's rawvideo yuv420p takes (Mp4Input::yuv420p), yuv420p_bytes() = 1.5 bytes a
   // pixel, top row first: the Y plane, then U, then V (ITU-R BT.601, limited range; chroma the

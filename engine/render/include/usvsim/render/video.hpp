@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -56,6 +57,11 @@ class Mp4Encoder {
   // only; std::invalid_argument otherwise or for another size). Throws std::runtime_error if
   // ffmpeg failed.
   void push_rgba_bottom_up(const std::uint8_t* rgba, std::size_t bytes);
+  // The same frame written by fill(slot, bytes) straight into the queue's next slot, without a
+  // copy: e.g. [&](std::uint8_t* p, std::size_t n) { renderer.read_rgba_into(p, n); }, so
+  // that GL's read-back is the frame's only copy before the writer's conversion. If fill
+  // throws, nothing is queued (the slot is filled again by the next push).
+  void push_rgba_bottom_up(const std::function<void(std::uint8_t*, std::size_t)>& fill);
   // Queues one frame of yuv420p planes, width * height * 3 / 2 bytes (Mp4Input::yuv420p only;
   // std::invalid_argument otherwise or for another size). Throws std::runtime_error if ffmpeg
   // failed.
