@@ -1,8 +1,9 @@
 // MP4 (H.264, yuv420p, +faststart: plays in a browser) by piping raw rgb24 frames to ffmpeg:
 //   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -pix_fmt yuv420p
 //          -preset PRESET -crf CRF -movflags +faststart OUT
-// Frames are copied into a bounded ring of preallocated slots and written by a writer thread
-// in the order pushed, so drawing the next frames overlaps ffmpeg taking the previous ones.
+// Frames are copied (or read by the renderer straight) into a bounded ring of preallocated
+// slots and written by a writer thread in the order pushed, so drawing the next frames
+// overlaps ffmpeg taking the previous ones.
 // GL's read-back (RGBA, bottom row first) is converted to yuv420p on that thread and goes to
 // ffmpeg as -pix_fmt yuv420p (1.5 bytes a pixel through the pipe, no conversion in ffmpeg). Or
 // the frame is converted on the GL side (Renderer::read_yuv420p_pipelined) and goes as it is;
@@ -21,8 +22,9 @@
 namespace usvsim::render {
 
 // What push() takes: RgbImage (top row first), or GL's read-back as it comes (RGBA, bottom row
-// first: Renderer::read_rgba_pipelined), copied as it is and flipped and packed by the writer,
-// or YUV 4:2:0 planes (Renderer::read_yuv420p_pipelined), written as they are.
+// first: Renderer::read_rgba_pipelined, or Renderer::read_rgba_into straight into the queue),
+// flipped and converted by the writer, or YUV 4:2:0 planes (Renderer::read_yuv420p_pipelined),
+// written as they are.
 enum class Mp4Input { rgb24_top_down, rgba_bottom_up, yuv420p };
 
 struct Mp4Options {
