@@ -223,7 +223,7 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
     if (pipelined) mo.input = Mp4Input::rgba_bottom_up;
     enc.emplace(opts.mp4, ro.width, ro.height, opts.fps, mo);
   }
-  auto push = [&](const std::uint8_t* p) {  // a pipelined frame (nullptr: none yet)
+  auto push = [&](const std::uint8_t* p) {  // direct: the frame just drawn; else p (or none)
     if (direct)
       enc->push_rgba_bottom_up(
           [&](std::uint8_t* s, std::size_t n) { renderer.read_rgba_into(s, n); });
