@@ -215,6 +215,41 @@ TEST(RenderScene, OceanHasNoGaps) {
   }
 }
 
+// The sky is scissored to the rows above those the ocean covers for certain (sky_first_row);
+// the colour buffer is not cleared, so a pixel the ocean leaves open and the sky skipped
+// would stay black. Over seven levels of 16 cells and over one (8 m across: the sky then shows
+// below the horizon, past the ocean's edge), from a chase camera over waves: every pixel with
+// nothing drawn (depth 1) has the sky's colour, and there are such pixels.
+TEST(RenderScene, SkyFillsEveryPixelTheSceneLeavesOpen) {
+  for (int levels : {7, 1}) {
+    RenderOptions o = small_options(CameraMode::chase);
+    o.hud = false;
+    o.ocean.levels = levels;
+    o.ocean.cells = 16;
+    Renderer r(o);
+    r.set_scene(test::test_scene());
+    const HeightGridFn waves = AiryWave{}.provider();
+    FrameInput in;
+    in.heights = &waves;
+    for (double t : {0.0, 2.1}) {
+      in.t = t;
+      in.pose.p_NB = {1.5 * t, 0.3, -AiryWave{}.eta(1.5 * t, 0.3, t)};
+      r.draw(in);
+      const std::vector<float> depth = r.read_depth();
+      const RgbImage& img = r.read_rgb();
+      std::size_t open = 0, black = 0;
+      for (std::size_t k = 0; k < depth.size(); ++k) {
+        if (depth[k] < 1.0f) continue;
+        ++open;
+        const std::uint8_t* p = &img.data[3 * k];
+        if (p[2] < 150) ++black;  // the sky's blue is at least 0.66 (168 of 255)
+      }
+      EXPECT_GT(open, depth.size() / 20) << "levels " << levels << ", t " << t;
+      EXPECT_EQ(black, 0u) << "levels " << levels << ", t " << t;
+    }
+  }
+}
+
 // The golden frames. Regenerate: USVSIM_REGEN_GOLDEN=1 ctest -R render_scene
 TEST(RenderScene, GoldenTopCalm) {
   RenderOptions o = small_options(CameraMode::top);

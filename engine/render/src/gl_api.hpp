@@ -19,6 +19,7 @@ namespace usvsim::render {
   X(Enable, PFNGLENABLEPROC)                                                 \
   X(Disable, PFNGLDISABLEPROC)                                               \
   X(Viewport, PFNGLVIEWPORTPROC)                                             \
+  X(Scissor, PFNGLSCISSORPROC)                                               \
   X(ClearColor, PFNGLCLEARCOLORPROC)                                         \
   X(ClearDepth, PFNGLCLEARDEPTHPROC)                                         \
   X(Clear, PFNGLCLEARPROC)                                                   \

@@ -334,6 +334,15 @@ void Renderer::Impl::draw_ocean(const FrameInput& in) {
     set_indices(lv);
   }
   for (std::size_t l = 1; l < levels.size(); ++l) fill_seam(levels[l], levels[l - 1]);
+  drawn_eta_lo = std::numeric_limits<float>::infinity();
+  drawn_eta_hi = -drawn_eta_lo;
+  for (const OceanLevel& lv : levels) {  // the seams take their heights from these
+    for (std::size_t k = 0; k < lv.verts.size(); k += 3) {
+      drawn_eta_lo = std::min(drawn_eta_lo, lv.verts[k]);
+      drawn_eta_hi = std::max(drawn_eta_hi, lv.verts[k]);
+    }
+  }
+  ocean_drawn = true;
   g.Enable(GL_DEPTH_TEST);
   g.DepthFunc(GL_LESS);
   use(ocean);

@@ -265,6 +265,7 @@ void Renderer::draw(const FrameInput& in) {
   gl.Clear(GL_DEPTH_BUFFER_BIT);  // every pixel gets a colour: the scene, then the sky
   gl.Disable(GL_BLEND);
   gl.Disable(GL_CULL_FACE);
+  d.ocean_drawn = false;
   d.draw_ocean(in);
   d.draw_lines(in);
   d.draw_objects();

@@ -108,6 +108,10 @@ struct Renderer::Impl {
   std::vector<OceanLevel> levels;           // finest first
   std::vector<hydro::WaveSample> wave_row;  // one row of analytic samples (fill_level)
   double wave_k_max = 0.0;                  // rad/m, the frame's shortest wave (draw_ocean)
+  // The frame's drawn heights (eta, m, over every level's vertices) and whether the ocean was
+  // drawn this frame: what sky_first_row() needs.
+  float drawn_eta_lo = 0.0f, drawn_eta_hi = 0.0f;
+  bool ocean_drawn = false;
   GLuint hull_vao = 0, hull_vbo = 0, hull_ibo = 0;
   GLsizei hull_count = 0;
   float hull_deck_z = 0.0f;  // body z of the hull's highest point (z down)
@@ -171,6 +175,7 @@ struct Renderer::Impl {
   // scene_draw.cpp
   void draw_lines(const FrameInput& in);
   void draw_objects();
+  int sky_first_row() const;  // rows below it are the ocean's for certain
   void draw_sky();
   void draw_jets(const FrameInput& in);
 

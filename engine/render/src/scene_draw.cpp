@@ -147,9 +147,64 @@ void Renderer::Impl::draw_objects() {
   }
 }
 
+// The sky is drawn last, where the depth is still 1; on llvmpipe even a pixel it fails there
+// costs the depth test of its block, and most of the frame is ocean. The rows below the one
+// returned are the ocean's for certain, so the sky's draw is scissored to the rows above.
+// A pixel's ray from the near plane reaches z_N = -eta_lo (below the lowest drawn trough) at
+// P; if P and the near plane's corners lie inside the ocean's outer square, and the near plane
+// is above the highest drawn crest, the ray has crossed the drawn surface (a continuous height
+// field over the square, linear between vertices within [eta_lo, eta_hi]) before P, in front
+// of the far plane if P is: the ocean covers the pixel. Those pixels form a convex region
+// (the square on that plane, seen in perspective), so the rows whose two ends are covered
+// are. Returns 0 (all rows) where this cannot be shown.
+int Renderer::Impl::sky_first_row() const {
+  if (!ocean_drawn) return 0;
+  const OceanLevel& outer = levels.back();
+  const double ext = outer.cells * outer.spacing, margin = 1e-3 * ext;
+  const double z_lo = -static_cast<double>(drawn_eta_lo), z_hi = -static_cast<double>(drawn_eta_hi);
+  auto at = [&](double x, double y, double z) {
+    const Eigen::Vector4d p = inv_vp * Eigen::Vector4d(x, y, z, 1.0);
+    return Eigen::Vector3d(p.head<3>() / p.w());
+  };
+  auto inside = [&](const Eigen::Vector3d& p) {
+    return p.x() > outer.x0 + margin && p.x() < outer.x0 + ext - margin &&
+           p.y() > outer.y0 + margin && p.y() < outer.y0 + ext - margin;
+  };
+  for (double x : {-1.0, 1.0}) {
+    for (double y : {-1.0, 1.0}) {
+      const Eigen::Vector3d n = at(x, y, -1.0);
+      if (!n.allFinite() || !inside(n) || !(n.z() < z_hi - 1e-3)) return 0;
+    }
+  }
+  auto covered = [&](double x, double y) {
+    const Eigen::Vector3d n = at(x, y, -1.0), f = at(x, y, 1.0);
+    if (!n.allFinite() || !f.allFinite() || !(f.z() > z_lo)) return false;
+    return inside(n + (z_lo - n.z()) / (f.z() - n.z()) * (f - n));  // P, before the far plane
+  };
+  double lo = 1.0;  // NDC y below which both ends of a row are covered
+  for (double x : {-1.0, 1.0}) {
+    if (!covered(x, -1.0)) return 0;
+    double a = -1.0, b = 1.0;  // covered at a; b: the top or not covered
+    if (covered(x, 1.0)) a = 1.0;
+    for (int k = 0; k < 24 && a < b; ++k) {
+      const double m = 0.5 * (a + b);
+      (covered(x, m) ? a : b) = m;
+    }
+    lo = std::min(lo, a);
+  }
+  // Rows whose centres lie below lo, less two for rounding.
+  return std::clamp(static_cast<int>(std::floor(0.5 * (lo + 1.0) * h - 0.5)) - 2, 0, h);
+}
+
 void Renderer::Impl::draw_sky() {
   const GlApi& g = *gl;
   // 5. Sky where nothing else was drawn (depth still 1).
+  const int row = sky_first_row();
+  if (row >= h) return;
+  if (row > 0) {
+    g.Enable(GL_SCISSOR_TEST);
+    g.Scissor(0, row, w, h - row);
+  }
   g.Enable(GL_DEPTH_TEST);
   g.DepthFunc(GL_LEQUAL);
   g.DepthMask(GL_FALSE);
@@ -160,6 +215,7 @@ void Renderer::Impl::draw_sky() {
   g.DrawArrays(GL_TRIANGLES, 0, 3);
   g.DepthMask(GL_TRUE);
   g.DepthFunc(GL_LESS);
+  g.Disable(GL_SCISSOR_TEST);
 }
 
 void Renderer::Impl::draw_jets(const FrameInput& in) {
