@@ -20,6 +20,7 @@ namespace usvsim::render {
   X(Disable, PFNGLDISABLEPROC)                                               \
   X(Viewport, PFNGLVIEWPORTPROC)                                             \
   X(Scissor, PFNGLSCISSORPROC)                                               \
+  X(CullFace, PFNGLCULLFACEPROC)                                             \
   X(ClearColor, PFNGLCLEARCOLORPROC)                                         \
   X(ClearDepth, PFNGLCLEARDEPTHPROC)                                         \
   X(Clear, PFNGLCLEARPROC)                                                   \

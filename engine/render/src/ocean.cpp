@@ -346,6 +346,14 @@ void Renderer::Impl::draw_ocean(const FrameInput& in) {
   g.Enable(GL_DEPTH_TEST);
   g.DepthFunc(GL_LESS);
   use(ocean);
+  // A ray from above the highest crest meets a height field first from above: where the near
+  // plane is (hidden_below_z), a triangle facing away from the camera is never seen, and
+  // culling it saves its rasterisation (the grids' cells all wind alike; the seams do not).
+  const bool cull = hidden_below_z() < 1e30;
+  if (cull) {
+    g.Enable(GL_CULL_FACE);
+    g.CullFace(GL_FRONT);  // the cells wind clockwise on the screen seen from above
+  }
   for (OceanLevel& lv : levels) {
     g.Uniform2f(ocean.origin, static_cast<float>(lv.x0), static_cast<float>(lv.y0));
     g.Uniform2f(ocean.spacing, static_cast<float>(lv.spacing), static_cast<float>(lv.spacing));
@@ -355,6 +363,7 @@ void Renderer::Impl::draw_ocean(const FrameInput& in) {
     g.BindVertexArray(lv.vao);
     g.DrawElements(GL_TRIANGLES, lv.index_count, GL_UNSIGNED_INT, nullptr);
   }
+  g.Disable(GL_CULL_FACE);
   g.Uniform1i(ocean.use_xy, 1);
   for (std::size_t l = 1; l < levels.size(); ++l) {
     g.BindVertexArray(levels[l].seam_vao);

@@ -175,7 +175,8 @@ struct Renderer::Impl {
   // scene_draw.cpp
   void draw_lines(const FrameInput& in);
   void draw_objects();
-  int sky_first_row() const;  // rows below it are the ocean's for certain
+  double hidden_below_z() const;  // NED z below which the ocean hides its square
+  int sky_first_row() const;      // rows below it are the ocean's for certain
   void draw_sky();
   void draw_jets(const FrameInput& in);
 

@@ -147,21 +147,42 @@ void Renderer::Impl::draw_objects() {
   }
 }
 
-// The sky is drawn last, where the depth is still 1; on llvmpipe even a pixel it fails there
-// costs the depth test of its block, and most of the frame is ocean. The rows below the one
-// returned are the ocean's for certain, so the sky's draw is scissored to the rows above.
-// A pixel's ray from the near plane reaches z_N = -eta_lo (below the lowest drawn trough) at
-// P; if P and the near plane's corners lie inside the ocean's outer square, and the near plane
-// is above the highest drawn crest, the ray has crossed the drawn surface (a continuous height
-// field over the square, linear between vertices within [eta_lo, eta_hi]) before P, in front
-// of the far plane if P is: the ocean covers the pixel. Those pixels form a convex region
-// (the square on that plane, seen in perspective), so the rows whose two ends are covered
-// are. Returns 0 (all rows) where this cannot be shown.
-int Renderer::Impl::sky_first_row() const {
-  if (!ocean_drawn) return 0;
+// Where the ocean hides everything: a ray from the near plane to a point Q below the lowest
+// drawn trough (z_N > -eta_lo), both inside the ocean's outer square, crosses the drawn
+// surface (a continuous height field over the square, linear between vertices within
+// [eta_lo, eta_hi]) before Q if the near plane's corners lie inside the square and above the
+// highest crest: the ocean covers Q. Returns that z_N = -eta_lo, or 1e30 where this cannot be
+// shown.
+double Renderer::Impl::hidden_below_z() const {
+  if (!ocean_drawn) return 1e30;
   const OceanLevel& outer = levels.back();
   const double ext = outer.cells * outer.spacing, margin = 1e-3 * ext;
-  const double z_lo = -static_cast<double>(drawn_eta_lo), z_hi = -static_cast<double>(drawn_eta_hi);
+  for (double x : {-1.0, 1.0}) {
+    for (double y : {-1.0, 1.0}) {
+      const Eigen::Vector4d c = inv_vp * Eigen::Vector4d(x, y, -1.0, 1.0);
+      const Eigen::Vector3d n = c.head<3>() / c.w();
+      if (!n.allFinite() ||
+          !(n.x() > outer.x0 + margin && n.x() < outer.x0 + ext - margin &&
+            n.y() > outer.y0 + margin && n.y() < outer.y0 + ext - margin) ||
+          !(n.z() < -static_cast<double>(drawn_eta_hi) - 1e-3))
+        return 1e30;
+    }
+  }
+  return -static_cast<double>(drawn_eta_lo);
+}
+
+// The sky is drawn last, where the depth is still 1; on llvmpipe even a pixel it fails there
+// costs the depth test of its block, and most of the frame is ocean. The rows below the one
+// returned are the ocean's for certain, so the sky's draw is scissored to the rows above: a
+// pixel whose ray from the near plane reaches z_N = hidden_below_z() at a point P inside the
+// ocean's outer square, in front of the far plane, is the ocean's. Those pixels form a convex
+// region (the square on that plane, seen in perspective), so the rows whose two ends are
+// covered are. Returns 0 (all rows) where this cannot be shown.
+int Renderer::Impl::sky_first_row() const {
+  const double z_lo = hidden_below_z();
+  if (!(z_lo < 1e30)) return 0;
+  const OceanLevel& outer = levels.back();
+  const double ext = outer.cells * outer.spacing, margin = 1e-3 * ext;
   auto at = [&](double x, double y, double z) {
     const Eigen::Vector4d p = inv_vp * Eigen::Vector4d(x, y, z, 1.0);
     return Eigen::Vector3d(p.head<3>() / p.w());
@@ -170,12 +191,6 @@ int Renderer::Impl::sky_first_row() const {
     return p.x() > outer.x0 + margin && p.x() < outer.x0 + ext - margin &&
            p.y() > outer.y0 + margin && p.y() < outer.y0 + ext - margin;
   };
-  for (double x : {-1.0, 1.0}) {
-    for (double y : {-1.0, 1.0}) {
-      const Eigen::Vector3d n = at(x, y, -1.0);
-      if (!n.allFinite() || !inside(n) || !(n.z() < z_hi - 1e-3)) return 0;
-    }
-  }
   auto covered = [&](double x, double y) {
     const Eigen::Vector3d n = at(x, y, -1.0), f = at(x, y, 1.0);
     if (!n.allFinite() || !f.allFinite() || !(f.z() > z_lo)) return false;
