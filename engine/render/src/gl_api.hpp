@@ -19,6 +19,8 @@ namespace usvsim::render {
   X(Enable, PFNGLENABLEPROC)                                                 \
   X(Disable, PFNGLDISABLEPROC)                                               \
   X(Viewport, PFNGLVIEWPORTPROC)                                             \
+  X(Scissor, PFNGLSCISSORPROC)                                               \
+  X(CullFace, PFNGLCULLFACEPROC)                                             \
   X(ClearColor, PFNGLCLEARCOLORPROC)                                         \
   X(ClearDepth, PFNGLCLEARDEPTHPROC)                                         \
   X(Clear, PFNGLCLEARPROC)                                                   \

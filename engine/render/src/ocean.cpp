@@ -334,9 +334,26 @@ void Renderer::Impl::draw_ocean(const FrameInput& in) {
     set_indices(lv);
   }
   for (std::size_t l = 1; l < levels.size(); ++l) fill_seam(levels[l], levels[l - 1]);
+  drawn_eta_lo = std::numeric_limits<float>::infinity();
+  drawn_eta_hi = -drawn_eta_lo;
+  for (const OceanLevel& lv : levels) {  // the seams take their heights from these
+    for (std::size_t k = 0; k < lv.verts.size(); k += 3) {
+      drawn_eta_lo = std::min(drawn_eta_lo, lv.verts[k]);
+      drawn_eta_hi = std::max(drawn_eta_hi, lv.verts[k]);
+    }
+  }
+  ocean_drawn = true;
   g.Enable(GL_DEPTH_TEST);
   g.DepthFunc(GL_LESS);
   use(ocean);
+  // A ray from above the highest crest meets a height field first from above: where the near
+  // plane is (hidden_below_z), a triangle facing away from the camera is never seen, and
+  // culling it saves its rasterisation (the grids' cells all wind alike; the seams do not).
+  const bool cull = hidden_below_z() < 1e30;
+  if (cull) {
+    g.Enable(GL_CULL_FACE);
+    g.CullFace(GL_FRONT);  // the cells wind clockwise on the screen seen from above
+  }
   for (OceanLevel& lv : levels) {
     g.Uniform2f(ocean.origin, static_cast<float>(lv.x0), static_cast<float>(lv.y0));
     g.Uniform2f(ocean.spacing, static_cast<float>(lv.spacing), static_cast<float>(lv.spacing));
@@ -346,6 +363,7 @@ void Renderer::Impl::draw_ocean(const FrameInput& in) {
     g.BindVertexArray(lv.vao);
     g.DrawElements(GL_TRIANGLES, lv.index_count, GL_UNSIGNED_INT, nullptr);
   }
+  g.Disable(GL_CULL_FACE);
   g.Uniform1i(ocean.use_xy, 1);
   for (std::size_t l = 1; l < levels.size(); ++l) {
     g.BindVertexArray(levels[l].seam_vao);
