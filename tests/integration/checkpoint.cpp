@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,6 +62,9 @@ struct Case {
   const char* scenario;
   const char* controller;
 };
+
+// The case in test output (without it GoogleTest prints the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scenario << " / " << c.controller; }
 
 class Checkpoint : public ::testing::TestWithParam<Case> {};
 

@@ -4,6 +4,7 @@
 // the report is written. Drives the CLI, as a user would.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <sstream>
 #include <string>
 
@@ -34,6 +36,9 @@ struct Fault {
   const char* plugin;
   const char* reason;  // expected in the failure reason
 };
+
+// The case in test output (without it GoogleTest prints the struct's bytes).
+void PrintTo(const Fault& f, std::ostream* os) { *os << f.plugin; }
 
 class FaultyPlugin : public ::testing::TestWithParam<Fault> {};
 

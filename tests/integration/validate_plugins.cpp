@@ -2,11 +2,13 @@
 // destroy) in a child process, and maps a config error to the scenario's file:line:col.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 
@@ -28,6 +30,9 @@ struct Case {
   const char* controller;  // YAML of the controller section
   const char* expected;    // in the output, after "FILE:"
 };
+
+// The case in test output (without it GoogleTest prints the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class ValidatePlugin : public ::testing::TestWithParam<Case> {};
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -190,6 +191,9 @@ const BadMap kBadMaps[] = {
     {"collinear", kBad + "quays:\n  - vertices: [[0, 0], [5, 0], [10, 0]]\n", 0, {"degenerate"}},
     {"no_name", "quays: []\n", 0, {"name"}},
 };
+
+// The case's name in test output (without it GoogleTest prints the struct's bytes).
+void PrintTo(const BadMap& b, std::ostream* os) { *os << b.file; }
 
 class BadMapFile : public ::testing::TestWithParam<BadMap> {};
 

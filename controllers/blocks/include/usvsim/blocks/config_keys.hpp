@@ -58,22 +58,29 @@ class KeyTable {
 
   [[nodiscard]] constexpr size_t size() const { return n_; }
   [[nodiscard]] constexpr const usvsim_config_key& operator[](size_t i) const { return keys_[i]; }
-  [[nodiscard]] constexpr const usvsim_config_key* find(std::string_view key) const {
+  // Index of `key`, size() when it is not in the table. (An index, not a pointer compared
+  // with nullptr: GCC with -fsanitize=address does not fold that comparison in a constant
+  // expression, which the static_asserts on the tables need.)
+  [[nodiscard]] constexpr size_t index_of(std::string_view key) const {
     for (size_t i = 0; i < n_; ++i) {
-      if (std::string_view(keys_[i].key) == key) return &keys_[i];
+      if (std::string_view(keys_[i].key) == key) return i;
     }
-    return nullptr;
+    return n_;
+  }
+  [[nodiscard]] constexpr const usvsim_config_key* find(std::string_view key) const {
+    const size_t i = index_of(key);
+    return i < n_ ? &keys_[i] : nullptr;
   }
   // The default of `key`. A key missing from the table, or of the other kind, is a bug of the
   // plugin: std::logic_error (a compile error in a constant expression).
   [[nodiscard]] constexpr double default_of(std::string_view key, uint32_t kind) const {
-    const usvsim_config_key* k = find(key);
-    if (k == nullptr || k->kind != kind) {
+    const size_t i = index_of(key);
+    if (i == n_ || keys_[i].kind != kind) {
       throw std::logic_error("configuration key '" + std::string(key) +
                              "' is not in the plugin's key table as a " +
                              (kind == USVSIM_KEY_FLAG ? "flag" : "number"));
     }
-    return k->default_value;
+    return keys_[i].default_value;
   }
   // cfg's value of number `key`, or the table's default.
   double number(Config& cfg, std::string_view key, const Bounds& bounds) const {
