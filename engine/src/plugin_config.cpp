@@ -79,6 +79,8 @@ std::optional<PluginConfigKeys> read_config_keys(const usvsim_controller_descrip
 
 std::optional<PluginConfigKeys> plugin_config_keys(const std::string& name_or_path) {
   const std::filesystem::path path = find_plugin(name_or_path);
+  const PluginInfo probe = probe_plugin(path);
+  if (!probe.error.empty()) throw PluginError(probe.error);
   plugin_detail::Library lib;
   plugin_detail::open_library(path, lib);
   return read_config_keys(*lib.desc, path.string());

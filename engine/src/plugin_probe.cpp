@@ -141,6 +141,13 @@ void probe_in_child(const fs::path& p, PluginInfo& info) {
 
 }  // namespace
 
+PluginInfo probe_plugin(const fs::path& library) {
+  PluginInfo info;
+  info.path = library;
+  probe_in_child(library, info);
+  return info;
+}
+
 std::vector<PluginInfo> list_plugins() {
   std::vector<PluginInfo> found;
   std::vector<std::string> seen_files;

@@ -1,7 +1,8 @@
 // The configuration keys a plugin reports (ABI 1.4, the descriptor's config_keys): every shipped
 // plugin's table is well formed, it is what the plugin runs with when a key is not set (a run
 // with no gains set and one with every key set to its table default are bit for bit the same),
-// the host refuses a malformed table, and `usvsim plugins --config NAME` prints it.
+// the host refuses a malformed table, and `usvsim plugins --config NAME` prints it (and reports
+// a library that crashes while loading).
 #include <gtest/gtest.h>
 
 #include <charconv>
@@ -178,6 +179,20 @@ TEST(PluginConfig, CliPrintsTheTableAsJson) {
             std::string::npos)
       << err;
   EXPECT_EQ(err.find("\"keys\""), std::string::npos) << err;
+}
+
+// A library that crashes in its constructor, inside dlopen(), is probed in a child first: the
+// command reports it and exits 1 instead of dying with it. (The signal's name is not checked:
+// under ASan with abort_on_error the child ends with SIGABRT.)
+TEST(PluginConfig, CliReportsAPluginThatCrashesWhileLoading) {
+  const auto dir = tmp("cli_ctor");
+  const std::string lib = (kBin / "tests/plugins/usvsim_controller_faulty_ctor.so").string();
+  EXPECT_EQ(usvsim_test::usvsim("plugins --config " + lib, dir / "ctor.txt"), 1);
+  const std::string err = slurp(dir / "ctor.txt");
+  EXPECT_NE(err.find("usvsim plugins --config: '" + lib + "' crashed while loading: SIG"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find(" in dlopen"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -94,6 +94,10 @@ struct PluginInfo {
 // in dlopen() (its constructors) is listed with the reason; nothing is created.
 std::vector<PluginInfo> list_plugins();
 
+// The same probe for one library file (a fork: call it while the process has one thread).
+// info.error says why it cannot be loaded, e.g. "... SIGSEGV in dlopen".
+PluginInfo probe_plugin(const std::filesystem::path& library);
+
 // ABI 1.4: one configuration key a plugin reports (usvsim_config_key), copied out of the
 // library.
 struct PluginConfigKey {
@@ -114,8 +118,10 @@ std::optional<PluginConfigKeys> read_config_keys(const usvsim_controller_descrip
                                                  const std::string& library);
 
 // Opens plugin NAME (or a path, see find_plugin) without creating a controller and returns
-// read_config_keys() of its descriptor. Throws PluginError (not found, ABI mismatch, a
-// malformed table).
+// read_config_keys() of its descriptor. The library is probed in a child process first
+// (probe_plugin), so that one that crashes, exits or hangs in dlopen() is a PluginError with
+// the reason, not the end of the caller. Throws PluginError (not found, not loadable, ABI
+// mismatch, a malformed table).
 std::optional<PluginConfigKeys> plugin_config_keys(const std::string& name_or_path);
 
 // One loaded plugin with one controller instance. Owns the library handle and the
