@@ -170,14 +170,15 @@ std::vector<PluginInfo> list_plugins() {
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& p : files) {
-      PluginInfo info;
-      info.path = p;
+      PluginInfo info = probe_plugin(p);
       const std::string fname = p.filename().string();
       info.shadowed = std::find(seen_files.begin(), seen_files.end(), fname) != seen_files.end();
       seen_files.push_back(fname);
-      info.name = fname.substr(std::strlen(kPrefix),
-                               fname.size() - std::strlen(kPrefix) - std::strlen(kSuffix));
-      probe_in_child(p, info);
+      // The descriptor's name when the probe read one, else the file's.
+      if (info.name.empty()) {
+        info.name = fname.substr(std::strlen(kPrefix),
+                                 fname.size() - std::strlen(kPrefix) - std::strlen(kSuffix));
+      }
       found.push_back(std::move(info));
     }
   }
