@@ -197,7 +197,9 @@ struct HullModel::StepContext {
   double inv_g = 0.0;
   double depth_ref = 0.0;
   bool have_waves = false;
-  Eigen::Vector3d ex;         // body x axis in N
+  Eigen::Vector3d ex;  // body x axis in N
+  // The wave sample line's offset from p_NO + x ex: R (0, y_G, z_G), through the CG.
+  double line_dx = 0.0, line_dy = 0.0;
   double ch = 1.0, sh = 0.0;  // heading frame H (yaw only): cos and sin of the heading
 };
 
@@ -213,17 +215,23 @@ struct HullModel::StripSums {
   int wet = 0;
 };
 
-// The wave kinematics at the centres of sections [base, base + m).
+// The wave kinematics of sections [base, base + m), on the centre line through the CG, which
+// moves with surge, sway and yaw but not with roll. A line through another point (O, 0.05 m
+// above the CG on the V2500) swings with the roll, in quadrature with the wave at roll
+// resonance, and the Morison force sampled on it has a mean <z_G phi da/dy>: upwave, a free
+// V2500 drifted upwave in sea state 2 (issue 10, docs/WAVES.md §7).
 inline void HullModel::sample_chunk(const StepContext& c, const WaterSurfaceView& water, double t,
                                     std::size_t base, std::size_t m, WaveSample* out) const {
+  const double ox = c.p_NO.x() + c.line_dx;
+  const double oy = c.p_NO.y() + c.line_dy;
   if (evenly_spaced_) {
     const double x0 = sec_x_[base];
-    water.waves->sample_line(c.p_NO.x() + x0 * c.ex.x(), c.p_NO.y() + x0 * c.ex.y(),
-                             spacing_ * c.ex.x(), spacing_ * c.ex.y(), m, t, out);
+    water.waves->sample_line(ox + x0 * c.ex.x(), oy + x0 * c.ex.y(), spacing_ * c.ex.x(),
+                             spacing_ * c.ex.y(), m, t, out);
   } else {
     for (std::size_t j = 0; j < m; ++j) {
       const double xi = sec_x_[base + j];
-      out[j] = water.waves->sample(c.p_NO.x() + xi * c.ex.x(), c.p_NO.y() + xi * c.ex.y(), t);
+      out[j] = water.waves->sample(ox + xi * c.ex.x(), oy + xi * c.ex.y(), t);
     }
   }
 }
@@ -250,9 +258,9 @@ inline SectionClip HullModel::clip_in_waves(const StepContext& c, std::size_t i,
     gx = -ws->acc_N.x() * c.inv_g;
     gy = -ws->acc_N.y() * c.inv_g;
   }
-  // Depth below the local surface plane of the body point (xi, y, z).
+  // Depth below the plane (given at the sample point, line_d off (xi, 0, 0)) of (xi, y, z).
   const Eigen::Matrix3d& R = c.R;
-  const double c0 = c.p_NO.z() + xi * R(2, 0) + eta;
+  const double c0 = c.p_NO.z() + xi * R(2, 0) + eta - gx * c.line_dx - gy * c.line_dy;
   const double cy = R(2, 1) + gx * R(0, 1) + gy * R(1, 1);
   const double cz = R(2, 2) + gx * R(0, 2) + gy * R(1, 2);
   const std::size_t o = off_[i];
@@ -485,6 +493,9 @@ HullModel::StepContext HullModel::make_context(const BodyState& s,
   c.depth_ref = water.waves != nullptr ? water.waves->depth_ref() : 0.0;
   c.have_waves = water.waves != nullptr && !water.waves->empty();
   c.ex = R.col(0);
+  const Eigen::Vector3d off = R * Eigen::Vector3d(0.0, r_cg_.y(), r_cg_.z());
+  c.line_dx = off.x();
+  c.line_dy = off.y();
   const double hxy = std::hypot(R(0, 0), R(1, 0));
   c.ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
   c.sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;

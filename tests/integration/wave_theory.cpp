@@ -53,12 +53,38 @@ TEST_P(BothVessels, MeanDriftForceInRegularHeadWavesIsSmallAtLowSteepness) {
   }
 }
 
+TEST_P(BothVessels, MeanDriftForceInRegularBeamWavesIsNotUpwave) {
+  // Moored beam-on in regular waves of ka = 0.05, 1.2-3 s (the V2500's roll resonance is at
+  // 1.37 s). In 2-D potential theory the mean drift force on a floating section is
+  // 1/2 rho g a_R^2 per unit length (Maruo 1960; Longuet-Higgins 1977), a_R the reflected
+  // wave: never upwave, at most 1/2 in F / (rho g a^2 L). The model lacks the reflected wave, so
+  // it must give a small force of either sign, not a systematic upwave one. The lower bound
+  // -0.01 allows for the record: 200 s hold 3.3 periods of the soft mooring's 60 s surge mode;
+  // the upper bound is theory's (full reflection). Before the wave sample line went through the
+  // CG (it swung with the roll; hull.cpp, sample_chunk) the V2500 gave -0.048 at 1.2 s and
+  // -0.041 at 1.5 s; now -0.003 and -0.0001. The Otter (kB = 3 at 1.2 s): 0.078 to 0.005.
+  const hydro::VesselParams& v = vessel(GetParam());
+  const double L = v.hydrostatics.waterline_length;
+  for (double T : {1.2, 1.5, 2.0, 3.0}) {
+    double a = 0.0;
+    const hydro::WaveField waves = regular_wave(T, 0.05, &a);
+    const RunResult r = run(v, &waves, 0.5 * kPi, Restraint::Moored, 300.0, 100.0);
+    ASSERT_TRUE(r.finite);
+    const double coef = -r.mean_force_N / (kRho * kG * a * a * L);
+    std::cout << v.name << ": beam-on, T " << T << " s, ka 0.05: F / (rho g a^2 L) = " << coef
+              << "\n";
+    EXPECT_GT(coef, -0.01) << "T = " << T;
+    EXPECT_LT(coef, 0.5) << "T = " << T;
+  }
+}
+
 // Theory gives a downwave (positive) mean drift force in short steep waves (wave reflection:
 // Maruo 1960, F = 1/2 rho g a^2 B R^2 >= 0). Strip theory has no reflected wave: the sign comes
 // from second-order products of the motions. Measured at ka = 0.12 (wave_forces --regular T
-// --ka 0.12): Otter +0.026 (1.5 s), +0.017 (1.8 s); V2500 -0.047 (1.5 s), -0.0023 (1.8 s)
+// --ka 0.12): Otter +0.026 (1.5 s), +0.017 (1.8 s); V2500 -0.0004 (1.5 s), -0.0011 (1.8 s)
+// since the wave sample line goes through the CG (docs/WAVES.md §7), -0.047 and -0.0023 before
 // (-0.0041 at 1.5 s before the Kirchhoff-moment change of docs/WAVES.md §5: at 1.5 s and
-// ka >= 0.08-0.1 the V2500 now rolls parametrically in these head waves, 10 deg std at 0.12).
+// ka >= 0.08-0.1 the V2500 rolls parametrically in these head waves, 10 deg std at 0.12).
 double steep_short_wave_coefficient(const hydro::VesselParams& v, double T) {
   double a = 0.0;
   const hydro::WaveField waves = regular_wave(T, 0.12, &a);
@@ -72,8 +98,9 @@ TEST(WaveTheory, OtterDriftForceHasTheorysSignInSteepShortWaves) {
   for (double T : {1.5, 1.8}) EXPECT_GT(steep_short_wave_coefficient(vessel("otter"), T), 0.0);
 }
 
-// Disabled: fails (the V2500's coefficient is slightly negative, see above); kept so that the
-// next change to the model can be checked against it.
+// Disabled: fails (the V2500's coefficient is slightly negative, -0.0004 and -0.0011: zero
+// within the record, not theory's positive reflection force); kept so that the next change to
+// the model (a reflected-wave drift term) can be checked against it.
 TEST(WaveTheory, DISABLED_V2500DriftForceHasTheorysSignInSteepShortWaves) {
   for (double T : {1.5, 1.8}) EXPECT_GT(steep_short_wave_coefficient(vessel("v2500"), T), 0.0);
 }

@@ -12,13 +12,14 @@
 //     (the discrete form of (2/g) int omega^3 S(omega) e^{-2 k d} domega; Stokes 1847, e.g.
 //     Kenyon 1969, J. Geophys. Res. 74(28)).
 //   --hold-heading (with --free): only the yaw spring, free in surge and sway (beam-on runs).
+//   --heading DEG: the vessel's (and the yaw spring's) heading; the waves travel north, so 180
+//     is head seas (the default), 90 beam seas (--beam), 135 bow-quartering, 0 following.
 //   Also the heave, roll and pitch standard deviations, the largest roll and whether the
 //   vessel capsized (its deck below its keel at any time).
 //
 // Usage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] [--regular PERIOD]
-//          [--ka KA] [--beam] [--free] [--hold-heading] [--seed N] [--seconds S] [--skip S] [--dt
-//          S]
-//          [--current M/S] [--still-air]
+//          [--ka KA] [--beam] [--heading DEG] [--free] [--hold-heading] [--seed N] [--seconds S]
+//          [--skip S] [--dt S] [--current M/S] [--still-air]
 // Built by CMake as build/bin/wave_forces (or build/tools/...).
 #include <Eigen/Geometry>
 #include <cmath>
@@ -47,16 +48,16 @@ struct Options {
   double hs = 2.5, tp = 0.0;
   double regular_period = 0.0, ka = 0.05;
   bool beam = false, free = false, still_air = false, hold_heading = false;
+  double heading_deg = 180.0;  // the vessel's heading (the waves travel north): 180 head seas
   int seed = 1;
   double seconds = 600.0, skip = 100.0, dt = 0.01, current = 0.0;
 };
 
 [[noreturn]] void usage(const std::string& why) {
-  std::cerr
-      << "wave_forces: " << why
-      << "\nusage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] "
-         "[--regular PERIOD] [--ka KA] [--beam] [--free] [--hold-heading] [--seed N] [--seconds S] "
-         "[--skip S] [--dt S] [--current M/S] [--still-air]\n";
+  std::cerr << "wave_forces: " << why
+            << "\nusage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] "
+               "[--regular PERIOD] [--ka KA] [--beam] [--heading DEG] [--free] [--hold-heading] "
+               "[--seed N] [--seconds S] [--skip S] [--dt S] [--current M/S] [--still-air]\n";
   std::exit(2);
 }
 
@@ -84,6 +85,10 @@ Options parse(int argc, char** argv) {
       o.ka = val();
     } else if (a == "--beam") {
       o.beam = true;
+      o.heading_deg = 90.0;
+    } else if (a == "--heading") {
+      o.heading_deg = val();
+      o.beam = o.heading_deg == 90.0;
     } else if (a == "--free") {
       o.free = true;
     } else if (a == "--hold-heading") {
@@ -318,7 +323,7 @@ int main(int argc, char** argv) try {
   env.current = o.current > 0.0 ? &current : nullptr;
   env.wind = o.still_air ? &wind : nullptr;
   InitialPose pose;
-  pose.psi = o.beam ? 0.5 * kPi : kPi;  // head seas: bow to the south, into the waves
+  pose.psi = o.heading_deg * kPi / 180.0;  // 180: head seas, bow to the south, into the waves
   PhysicsWorld w(v, env, {}, o.dt, pose);
 
   Mooring moor(v, pose.psi, o.dt, w.reference().p_NR_N);
@@ -337,9 +342,11 @@ int main(int argc, char** argv) try {
   const double span = o.seconds - o.skip;
   const Eigen::Vector3d p_end = w.reference().p_NR_N;
   const double hs_real = waves.empty() ? 0.0 : 4.0 * std::sqrt(waves.m0());
-  std::printf("vessel %s, %s, %s, seed %d, %.0f s (after %.0f s), dt %.3g s\n", v.name.c_str(),
-              o.regular_period > 0.0 ? "regular wave" : "PM sea", o.beam ? "beam" : "head", o.seed,
-              span, o.skip, o.dt);
+  std::printf(
+      "vessel %s, %s, heading %.0f deg (180 head, 90 beam), seed %d, %.0f s (after %.0f s), "
+      "dt %.3g s\n",
+      v.name.c_str(), o.regular_period > 0.0 ? "regular wave" : "PM sea", o.heading_deg, o.seed,
+      span, o.skip, o.dt);
   if (o.regular_period > 0.0) {
     std::printf("  T %.3g s, ka %.3g, a %.4g m, lambda %.4g m\n", o.regular_period, o.ka, a_reg,
                 2.0 * kPi * kG * std::pow(o.regular_period / (2.0 * kPi), 2));
