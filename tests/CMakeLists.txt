@@ -65,6 +65,14 @@ add_test(NAME tools.tune_smoke
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.tune_smoke PROPERTIES LABELS integration)
 
+# The mean-force breakdown tool (tools/wave_forces): --heading sets the vessel's heading to the
+# waves, and a value that is not a number is refused with exit 2.
+add_test(NAME tools.wave_forces_heading
+  COMMAND sh -c "\"$1\" --heading 135 --regular 3 --ka 0.05 --seconds 20 --skip 5 | grep -q 'heading 135 deg' && \"$1\" --heading 135 --regular 3 --ka 0.05 --seconds 20 --skip 5 | grep -q 'mean drift force along the waves' && { \"$1\" --heading x 2>/dev/null; test $? -eq 2; }" _
+    $<TARGET_FILE:wave_forces>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools.wave_forces_heading PROPERTIES LABELS unit)
+
 # tools/tune.py's start point is the plugins' key table (ABI 1.4, `usvsim plugins --config`).
 add_test(NAME python.tune_start
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
