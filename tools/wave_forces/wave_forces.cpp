@@ -47,7 +47,7 @@ struct Options {
   std::string vessel = "v2500";
   double hs = 2.5, tp = 0.0;
   double regular_period = 0.0, ka = 0.05;
-  bool beam = false, free = false, still_air = false, hold_heading = false;
+  bool free = false, still_air = false, hold_heading = false;
   double heading_deg = 180.0;  // the vessel's heading (the waves travel north): 180 head seas
   int seed = 1;
   double seconds = 600.0, skip = 100.0, dt = 0.01, current = 0.0;
@@ -84,11 +84,10 @@ Options parse(int argc, char** argv) {
     } else if (a == "--ka") {
       o.ka = val();
     } else if (a == "--beam") {
-      o.beam = true;
       o.heading_deg = 90.0;
     } else if (a == "--heading") {
       o.heading_deg = val();
-      o.beam = o.heading_deg == 90.0;
+      if (!std::isfinite(o.heading_deg)) usage("--heading must be a finite number of degrees");
     } else if (a == "--free") {
       o.free = true;
     } else if (a == "--hold-heading") {
