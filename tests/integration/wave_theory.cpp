@@ -85,6 +85,10 @@ TEST_P(BothVessels, MeanDriftForceInRegularBeamWavesIsNotUpwave) {
 // since the wave sample line goes through the CG (docs/WAVES.md §7), -0.047 and -0.0023 before
 // (-0.0041 at 1.5 s before the Kirchhoff-moment change of docs/WAVES.md §5: at 1.5 s and
 // ka >= 0.08-0.1 the V2500 rolls parametrically in these head waves, 10 deg std at 0.12).
+// The Otter's sign is not reflection either: its mean force is the linear surge damping of
+// Fossen's asset (X_u, on the velocity relative to the Lagrangian mean flow the moored hull
+// samples), +2.0 / +2.3 N of the +1.5 / +1.8 N at 1.5 / 1.8 s (the wave_forces term table): a
+// viscous drift force. The test checks the sign only.
 double steep_short_wave_coefficient(const hydro::VesselParams& v, double T) {
   double a = 0.0;
   const hydro::WaveField waves = regular_wave(T, 0.12, &a);
