@@ -145,4 +145,28 @@ TEST(PaperSanity, CurrentCaseCompletesAndCrabsWithoutBowSaturation) {
   }
 }
 
+// The paper's two wave cases with the wave filter of docs/WAVES.md §2 (a notch at the sea's peak
+// frequency on the measured u, v: scenarios/studies/waves_diagnosis/paper_*_wf.yaml), seeds 1-5
+// as the paper suite's repetitions: every run of both controllers completes the route without
+// touching a quay. Issue 10's "all 40 runs complete, no vessel on a quay" holds with the filter
+// (docs/WAVES.md §7); without it 4 of these 20 runs touch a quay and 2 capsize.
+TEST(PaperSanity, WaveCasesWithTheWaveFilterCompleteWithoutQuayContact) {
+  usvsim_test::fixtures::use_build_plugins();
+  const fs::path dir = kSrc / "scenarios/studies/waves_diagnosis";
+  for (const char* c : {"paper_waves_wf.yaml", "paper_current_waves_wf.yaml"}) {
+    for (const char* k : {"adrc", "pid"}) {
+      for (uint64_t seed = 1; seed <= 5; ++seed) {
+        auto spec = usvsim::load_scenario(
+            dir / c, {kSrc / "scenarios/paper/controllers" / (std::string(k) + ".yaml")});
+        spec.seed = seed;
+        const auto r = usvsim::run(usvsim::compile(spec), usvsim::RunOptions{});
+        const std::string what = std::string(c) + " " + k + " seed " + std::to_string(seed);
+        ASSERT_FALSE(r.failed) << what << ": " << r.failure_reason;
+        EXPECT_TRUE(r.completed) << what;
+        EXPECT_EQ(r.metrics.collisions, 0) << what;
+      }
+    }
+  }
+}
+
 }  // namespace
