@@ -81,6 +81,7 @@ struct RunResult {
   double heave_std = 0.0;  // m, reference-point z
   double pitch_std = 0.0;  // rad
   double end_u_N = 0.0;    // m/s, north velocity at the end
+  double mean_dpsi = 0.0;  // rad, mean heading offset from psi after the transient
 };
 
 enum class Restraint { Free, Moored, HeadingHeld };
@@ -88,10 +89,11 @@ enum class Restraint { Free, Moored, HeadingHeld };
 // Runs `seconds` at dt = 0.01 s from rest at heading psi (rad); statistics over [skip, end].
 // Moored: a horizontal spring with a 60 s period (far below the wave frequencies, so it does
 // not change the first-order motion) and a yaw spring with a 30 s period, each damped (0.7 of
-// critical) on the velocity averaged over 20 s. HeadingHeld: the yaw spring only.
+// critical) on the velocity averaged over 20 s. HeadingHeld: the yaw spring only. yaw_period:
+// the yaw spring's period (s); the regular-wave drift tests use a stiffer one (their comment).
 inline RunResult run(const hydro::VesselParams& v, const hydro::WaveField* waves, double psi,
                      Restraint restraint, double seconds, double skip,
-                     const hydro::CurrentModel* current = nullptr) {
+                     const hydro::CurrentModel* current = nullptr, double yaw_period = 30.0) {
   EnvironmentModels env;
   env.waves = waves;
   env.current = current;
@@ -103,7 +105,7 @@ inline RunResult run(const hydro::VesselParams& v, const hydro::WaveField* waves
   const double k_h = m1 * std::pow(2.0 * kPi / 60.0, 2);
   const double c_h = 2.0 * 0.7 * std::sqrt(k_h * m1);
   const double i6 = v.inertia_cg_B(2, 2) + v.hydrostatics.added_mass[5];
-  const double k_y = i6 * std::pow(2.0 * kPi / 30.0, 2);
+  const double k_y = i6 * std::pow(2.0 * kPi / yaw_period, 2);
   const double c_y = 2.0 * 0.7 * std::sqrt(k_y * i6);
   const double a_lp = 1.0 - std::exp(-dt / 20.0);
   Eigen::Vector2d v_lp = Eigen::Vector2d::Zero();
@@ -111,7 +113,8 @@ inline RunResult run(const hydro::VesselParams& v, const hydro::WaveField* waves
   const Eigen::Vector3d p0 = w.reference().p_NR_N;
   const int n = static_cast<int>(std::lround(seconds / dt));
   const int n0 = static_cast<int>(std::lround(skip / dt));
-  double su = 0.0, sf = 0.0, sr = 0.0, sr2 = 0.0, sz = 0.0, sz2 = 0.0, sp = 0.0, sp2 = 0.0;
+  double spsi = 0.0, su = 0.0, sf = 0.0, sr = 0.0, sr2 = 0.0, sz = 0.0, sz2 = 0.0, sp = 0.0,
+         sp2 = 0.0;
   long cnt = 0;
   RunResult out;
   for (int i = 0; i < n; ++i) {
@@ -139,6 +142,7 @@ inline RunResult run(const hydro::VesselParams& v, const hydro::WaveField* waves
     const ReferenceState s = w.reference();
     const Eigen::Vector3d v_N = s.q_NB * s.v_NR_B;
     su += v_N.x();
+    spsi += std::remainder(s.rpy.z() - psi, 2.0 * kPi);
     sf += F.x();
     sr += s.rpy.x();
     sr2 += s.rpy.x() * s.rpy.x();
@@ -152,6 +156,7 @@ inline RunResult run(const hydro::VesselParams& v, const hydro::WaveField* waves
   }
   const double nn = static_cast<double>(std::max(cnt, 1L));
   out.mean_u_N = su / nn;
+  out.mean_dpsi = spsi / nn;
   out.mean_force_N = sf / nn;
   out.roll_std = std::sqrt(std::max(0.0, sr2 / nn - (sr / nn) * (sr / nn)));
   out.heave_std = std::sqrt(std::max(0.0, sz2 / nn - (sz / nn) * (sz / nn)));

@@ -201,6 +201,7 @@ void read_hull_coefficients(MapReader& hull, hydro::HullCoefficients& hc) {
   hc.munk_moment = hull.boolean("munk_moment", true);
   hc.roll_radiation = hull.boolean("roll_radiation", false);
   hc.hull_lift = hull.boolean("lift", true);
+  hc.wave_reflection = hull.boolean("wave_reflection", true);
 }
 
 // hull.fins; returns each fin's mark (for the bounding-box check).

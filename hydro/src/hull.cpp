@@ -1,23 +1,5 @@
-// Strip-theory hull model: see hull.hpp for the physics and the sources.
-//
-// Why frame_terms() makes the scaled integration exact (diagonal added mass A_v = diag(A11,
-// A22, A33), A_w = diag(A44, A55, A66), nu_1 = v the CG velocity in B, w the angular velocity,
-// v_c the current in B (constant in N, so d(v_c)/dt = -w x v_c in B), v_r = v - v_c):
-// Fossen (2021, eq. 6.27 with the added mass acting on the relative acceleration) reads
-//   (m + A_v) v_dot = F - m w x v - [C_A nu_r]_1 - A_v (w x v_c)
-//   (I + A_w) w_dot = M - w x I w - [C_A nu_r]_2
-// where F, M are the physical forces (hull, thrust, wind, gravity). The integrator does
-//   m (v_dot + w x v) = F_applied    (world-frame momentum)
-//   I w_dot = M_applied              (body rates, no gyroscopic term)
-// With F_applied = m (m + A_v)^-1 G and M_applied = I (I + A_w)^-1 H this equals Fossen's
-// equations when
-//   G = F - [C_A nu_r]_1 + A_v (w x v) - A_v (w x v_c) = F - [C_A nu_r]_1 + A_v (w x v_r),
-//   H = M - [C_A nu_r]_2 - w x I w.
-// compute() supplies -C_A nu_r; frame_terms() supplies A_v (w x v_r) and -w x I w.
-// The engine uses the heading-frame forms (added_mass_scaled(q), frame_terms(q)): the same
-// derivation with the force equations written in the frame H that turns with the yaw only, so
-// that w becomes its yaw-rate part in the force terms, and v_c the water velocity including
-// the (volume-averaged) wave orbital velocity, whose acceleration is the Morison C_a term.
+// Strip-theory hull model: see hull.hpp for the physics and the sources. The added-mass
+// scaling and frame_terms(), and why they make the integration exact, are in hull_frame.cpp.
 #include "usvsim/hydro/hull.hpp"
 
 #include <algorithm>
@@ -81,6 +63,11 @@ HullModel::HullModel(const VesselParams& params, const HydrostaticSummary& hs,
     if (coef_.roll_radiation) {
       rad_roll_ = dof_radiation(hs_.t_roll > 0.0 ? 2.0 * kPi / hs_.t_roll : 0.0, hs_.d44);
     }
+    if (coef_.wave_reflection) {
+      double z_wl = 0.0;
+      const std::vector<WaterlineContour> wl = equilibrium_waterline(params, hs_, &z_wl);
+      reflection_ = WaveReflection(wl, r_cg_.head<2>(), z_wl - r_cg_.z(), hs_.draft);
+    }
   }
   sec_x_ = std::move(k.x);
   sec_dx_ = std::move(k.dx);
@@ -134,54 +121,6 @@ Wrench HullModel::gravity(const Eigen::Quaterniond& q_NB) const {
   return w;
 }
 
-Wrench HullModel::added_mass_scaled(const Wrench& net, double f) const {
-  const std::array<double, 6>& A = hs_.added_mass;
-  Wrench o;
-  for (int i = 0; i < 3; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    o.F_B[i] = net.F_B[i] * (mass_ / (mass_ + f * A[k]));
-    o.M_B[i] = net.M_B[i] * (inertia_[i] / (inertia_[i] + f * A[k + 3]));
-  }
-  return o;
-}
-
-Wrench HullModel::added_mass_scaled(const Wrench& net, const Eigen::Quaterniond& q_NB,
-                                    double f) const {
-  // Force in the heading frame H (yaw only), moment in B.
-  const Eigen::Matrix3d R = q_NB.toRotationMatrix();
-  const double hxy = std::hypot(R(0, 0), R(1, 0));
-  const double ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
-  const double sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;
-  Eigen::Matrix3d R_NH;
-  R_NH << ch, -sh, 0.0, sh, ch, 0.0, 0.0, 0.0, 1.0;
-  const Eigen::Matrix3d R_BH = R.transpose() * R_NH;
-  Eigen::Vector3d F_H = R_BH.transpose() * net.F_B;
-  const std::array<double, 6>& A = hs_.added_mass;
-  for (int i = 0; i < 3; ++i) F_H[i] *= mass_ / (mass_ + f * A[static_cast<std::size_t>(i)]);
-  Wrench o = added_mass_scaled(net, f);
-  o.F_B = R_BH * F_H;
-  return o;
-}
-
-Wrench HullModel::frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
-                              const Eigen::Quaterniond& q_NB, double f) const {
-  const Eigen::Vector3d up_B = q_NB.conjugate() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d w_yaw = up_B * up_B.dot(w_B);
-  Wrench o = frame_terms(v_r_B, w_yaw, f);
-  o.M_B = -w_B.cross(inertia_.cwiseProduct(w_B));
-  return o;
-}
-
-Wrench HullModel::frame_terms(const Eigen::Vector3d& v_r_B, const Eigen::Vector3d& w_B,
-                              double f) const {
-  const std::array<double, 6>& A = hs_.added_mass;
-  const Eigen::Vector3d wxv = w_B.cross(v_r_B);
-  Wrench o;
-  o.F_B = f * Eigen::Vector3d(A[0] * wxv.x(), A[1] * wxv.y(), A[2] * wxv.z());
-  o.M_B = -w_B.cross(inertia_.cwiseProduct(w_B));
-  return o;
-}
-
 // ---- HullModel::compute, in the order it runs ----------------------------------------------
 
 // The pose, velocities and constants of one compute(), shared by its parts.
@@ -201,6 +140,7 @@ struct HullModel::StepContext {
   // The wave sample line's offset from p_NO + x ex: R (0, y_G, z_G), through the CG.
   double line_dx = 0.0, line_dy = 0.0;
   double ch = 1.0, sh = 0.0;  // heading frame H (yaw only): cos and sin of the heading
+  Eigen::Matrix3d R_BH;       // H to B
 };
 
 // What the strip loop accumulates (about the CG, in B; the wave inertia in H).
@@ -465,6 +405,16 @@ inline void HullModel::lift_terms(const StepContext& c, double fsub, const Eigen
 }
 
 // The pose, velocities and constants of one compute().
+// The short waves' reflection drift (reflection.hpp), computed in H, applied at the waterline.
+inline void HullModel::reflection_terms(const StepContext& c, const WaterSurfaceView& water,
+                                        double fsub, Eigen::Vector3d& F, Eigen::Vector3d& M) const {
+  if (!c.have_waves || reflection_.empty()) return;
+  Eigen::Vector3d F_H, M_H;
+  reflection_.wrench_H(*water.waves, std::atan2(c.sh, c.ch), c.rho, fluid_.g, F_H, M_H);
+  F += fsub * (c.R_BH * F_H);
+  M += fsub * (c.R_BH * M_H);
+}
+
 HullModel::StepContext HullModel::make_context(const BodyState& s,
                                                const WaterSurfaceView& water) const {
   StepContext c;
@@ -499,6 +449,9 @@ HullModel::StepContext HullModel::make_context(const BodyState& s,
   const double hxy = std::hypot(R(0, 0), R(1, 0));
   c.ch = hxy > 1e-12 ? R(0, 0) / hxy : 1.0;
   c.sh = hxy > 1e-12 ? R(1, 0) / hxy : 0.0;
+  Eigen::Matrix3d R_NH;
+  R_NH << c.ch, -c.sh, 0.0, c.sh, c.ch, 0.0, 0.0, 0.0, 1.0;
+  c.R_BH = R.transpose() * R_NH;
 
   return c;
 }
@@ -518,11 +471,8 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   Eigen::Vector3d F_inertia_applied = Eigen::Vector3d::Zero();
   Eigen::Vector3d M_inertia_applied = Eigen::Vector3d::Zero();
   if (c.have_waves && vol > 0.0) {
-    Eigen::Matrix3d R_NH;
-    R_NH << c.ch, -c.sh, 0.0, c.sh, c.ch, 0.0, 0.0, 0.0, 1.0;
-    const Eigen::Matrix3d R_BH = R.transpose() * R_NH;
-    F_inertia_applied = R_BH * sum.F_inertia;
-    M_inertia_applied = R_BH * sum.M_inertia;
+    F_inertia_applied = c.R_BH * sum.F_inertia;
+    M_inertia_applied = c.R_BH * sum.M_inertia;
     F += F_inertia_applied;
     M += M_inertia_applied;
   }
@@ -557,6 +507,8 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   damping_terms(c, fsub, v_r, F, M, rad);
   const Eigen::Vector3d F_before_lift = F, M_before_lift = M;
   lift_terms(c, fsub, v_r, F, M);
+  const Eigen::Vector3d F_before_refl = F, M_before_refl = M;
+  if (vol > 0.0) reflection_terms(c, water, fsub, F, M);
 
   out.F_B = F;
   out.M_B = M;
@@ -574,27 +526,12 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
     diag->water_B = c.v - v_r;
     diag->drag_wrench = drag_w;
     diag->buoyancy_wrench = buoy_w;
-    diag->wave_inertia_wrench.F_B = F_inertia_applied;
-    diag->wave_inertia_wrench.M_B = M_inertia_applied;
-    diag->coriolis_wrench.F_B = F_before_damp - F_before_cor;
-    diag->coriolis_wrench.M_B = M_before_damp - M_before_cor;
-    diag->damping_wrench.F_B = F_before_lift - F_before_damp;
-    diag->damping_wrench.M_B = M_before_lift - M_before_damp;
-    diag->lift_wrench.F_B = F - F_before_lift;
-    diag->lift_wrench.M_B = M - M_before_lift;
+    diag->wave_inertia_wrench = Wrench{F_inertia_applied, M_inertia_applied};
+    diag->coriolis_wrench = Wrench{F_before_damp - F_before_cor, M_before_damp - M_before_cor};
+    diag->damping_wrench = Wrench{F_before_lift - F_before_damp, M_before_lift - M_before_damp};
+    diag->lift_wrench = Wrench{F_before_refl - F_before_lift, M_before_refl - M_before_lift};
+    diag->reflection_wrench = Wrench{F - F_before_refl, M - M_before_refl};
   }
-}
-
-Wrench added_mass_scaled(const VesselParams& p, const Wrench& net) {
-  const std::array<double, 6>& A = p.hydrostatics.added_mass;
-  Wrench o;
-  for (int i = 0; i < 3; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    o.F_B[i] = net.F_B[i] * (p.mass / (p.mass + A[k]));
-    const double I = p.inertia_cg_B(i, i);
-    o.M_B[i] = net.M_B[i] * (I / (I + A[k + 3]));
-  }
-  return o;
 }
 
 }  // namespace usvsim::hydro

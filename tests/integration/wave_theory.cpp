@@ -17,6 +17,16 @@ namespace {
 using namespace wave_experiments;
 
 class BothVessels : public ::testing::TestWithParam<std::string> {};
+
+// The regular-wave drift tests measure the force at one heading, so their yaw spring holds it:
+// a 10 s period (k = I66 (2 pi / 10 s)^2, 50 N m/rad on the V2500) instead of the harness's
+// 30 s. In head seas the reflection's mean yaw moment is destabilising (dG_z/dbeta = -0.78 m^2
+// per rad on the V2500: 4 N m/rad at ka 0.12, 1.5 s, against the 30 s spring's 5.5 N m/rad,
+// which let the hull turn 70 deg off the waves). Head seas have no first-order yaw, and in the
+// beam-sea tests (1.2-3 s) the spring's effect on it is (T / 10 s)^2 <= 9 %. kHeldHeading: the
+// largest mean heading offset the tests accept (3 deg).
+constexpr double kYawPeriod = 10.0;
+constexpr double kHeldHeading = 3.0 * kPi / 180.0;
 INSTANTIATE_TEST_SUITE_P(WaveTheory, BothVessels, ::testing::Values("v2500", "otter"));
 
 TEST_P(BothVessels, FreeVesselInAHeadCurrentMovesWithTheWater) {
@@ -40,13 +50,15 @@ TEST_P(BothVessels, MeanDriftForceInRegularHeadWavesIsSmallAtLowSteepness) {
   // bounded by the short-wave (full reflection) limit 1/2 and for waves longer than the hull
   // falls off steeply (Faltinsen 1990, "Sea loads on ships and offshore structures", §5.2, with
   // the finite-draft transmission of a hull drafting 0.1-0.2 of the wavelength); 0.05 is the
-  // issue's bound (the old model gave 0.2-0.5 at 1.5-1.8 s).
+  // issue's bound (the old model gave 0.2-0.5 at 1.5-1.8 s). The reflection term (reflection.hpp)
+  // gives 0.037 (V2500) and 0.042 (Otter) at 1.5 s.
   const hydro::VesselParams& v = vessel(GetParam());
   for (double T : {1.5, 1.8, 2.5, 3.0, 4.0, 6.0, 8.0}) {
     double a = 0.0;
     const hydro::WaveField waves = regular_wave(T, 0.05, &a);
-    const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0);
+    const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0, nullptr, kYawPeriod);
     ASSERT_TRUE(r.finite);
+    EXPECT_LT(std::abs(r.mean_dpsi), kHeldHeading) << "T = " << T;
     const double coef = -r.mean_force_N / (kRho * kG * a * a * v.beam);
     std::cout << v.name << ": T " << T << " s, ka 0.05: F / (rho g a^2 B) = " << coef << "\n";
     EXPECT_LT(std::abs(coef), 0.05) << "T = " << T;
@@ -68,8 +80,10 @@ TEST_P(BothVessels, MeanDriftForceInRegularBeamWavesIsNotUpwave) {
   for (double T : {1.2, 1.5, 2.0, 3.0}) {
     double a = 0.0;
     const hydro::WaveField waves = regular_wave(T, 0.05, &a);
-    const RunResult r = run(v, &waves, 0.5 * kPi, Restraint::Moored, 300.0, 100.0);
+    const RunResult r =
+        run(v, &waves, 0.5 * kPi, Restraint::Moored, 300.0, 100.0, nullptr, kYawPeriod);
     ASSERT_TRUE(r.finite);
+    EXPECT_LT(std::abs(r.mean_dpsi), kHeldHeading) << "T = " << T;
     const double coef = -r.mean_force_N / (kRho * kG * a * a * L);
     std::cout << v.name << ": beam-on, T " << T << " s, ka 0.05: F / (rho g a^2 L) = " << coef
               << "\n";
@@ -79,20 +93,19 @@ TEST_P(BothVessels, MeanDriftForceInRegularBeamWavesIsNotUpwave) {
 }
 
 // Theory gives a downwave (positive) mean drift force in short steep waves (wave reflection:
-// Maruo 1960, F = 1/2 rho g a^2 B R^2 >= 0). Strip theory has no reflected wave: the sign comes
-// from second-order products of the motions. Measured at ka = 0.12 (wave_forces --regular T
-// --ka 0.12): Otter +0.026 (1.5 s), +0.017 (1.8 s); V2500 -0.0004 (1.5 s), -0.0011 (1.8 s)
-// since the wave sample line goes through the CG (docs/WAVES.md §7), -0.047 and -0.0023 before
-// (-0.0041 at 1.5 s before the Kirchhoff-moment change of docs/WAVES.md §5: at 1.5 s and
-// ka >= 0.08-0.1 the V2500 rolls parametrically in these head waves, 10 deg std at 0.12).
-// The Otter's sign is not reflection either: its mean force is the linear surge damping of
-// Fossen's asset (X_u, on the velocity relative to the Lagrangian mean flow the moored hull
-// samples), +2.0 / +2.3 N of the +1.5 / +1.8 N at 1.5 / 1.8 s (the wave_forces term table): a
-// viscous drift force. The test checks the sign only.
+// Maruo 1960, F = 1/2 rho g a^2 B R^2 >= 0). Strip theory has no reflected wave; the hull adds
+// it from the short-wave asymptote with Fujii & Takahashi's draft factor (reflection.hpp), which
+// scales as a^2 like theory's (the coefficient at ka 0.12 is the one at 0.05). Measured
+// (wave_forces --regular T --ka 0.12): V2500 +0.036 (1.5 s), +0.0078 (1.8 s), against -0.0004
+// and -0.0011 without the term (zero within the record, docs/WAVES.md §7-9); Otter +0.039 and
+// +0.020, of which the reflection term is +0.009 at 1.5 s (0.51 N): the rest (+0.030 without
+// the term) is the linear surge damping of Fossen's asset (X_u, on the velocity relative to the
+// Lagrangian mean flow the moored hull samples), a viscous drift force.
 double steep_short_wave_coefficient(const hydro::VesselParams& v, double T) {
   double a = 0.0;
   const hydro::WaveField waves = regular_wave(T, 0.12, &a);
-  const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0);
+  const RunResult r = run(v, &waves, kPi, Restraint::Moored, 300.0, 100.0, nullptr, kYawPeriod);
+  EXPECT_LT(std::abs(r.mean_dpsi), kHeldHeading) << "T = " << T;
   const double coef = -r.mean_force_N / (kRho * kG * a * a * v.beam);
   std::cout << v.name << ": T " << T << " s, ka 0.12: F / (rho g a^2 B) = " << coef << "\n";
   return coef;
@@ -102,10 +115,7 @@ TEST(WaveTheory, OtterDriftForceHasTheorysSignInSteepShortWaves) {
   for (double T : {1.5, 1.8}) EXPECT_GT(steep_short_wave_coefficient(vessel("otter"), T), 0.0);
 }
 
-// Disabled: fails (the V2500's coefficient is slightly negative, -0.0004 and -0.0011: zero
-// within the record, not theory's positive reflection force); kept so that the next change to
-// the model (a reflected-wave drift term) can be checked against it.
-TEST(WaveTheory, DISABLED_V2500DriftForceHasTheorysSignInSteepShortWaves) {
+TEST(WaveTheory, V2500DriftForceHasTheorysSignInSteepShortWaves) {
   for (double T : {1.5, 1.8}) EXPECT_GT(steep_short_wave_coefficient(vessel("v2500"), T), 0.0);
 }
 

@@ -4,6 +4,7 @@
 // about 25 000 simulated seconds, ~30 s of CPU in Release.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -16,45 +17,87 @@ namespace {
 using namespace wave_experiments;
 
 // Free drift, head seas (the vessel starts bow into the waves), 15 min, statistics after the
-// first 100 s. Theory for a body small against the wavelength: it is carried at the Stokes
-// drift, here taken at the depth of its centre of buoyancy (0.065 m on both vessels), from the
-// same 64 components. The check is the issue's: the mean downwave drift of each sea state
-// (over its three seeds) within +-35 % of the Stokes drift; each seed must drift downwave.
-// One 15-minute record of a free hull is not enough for +-35 % per seed: the hull's heading
-// wanders (it turns beam-on, or not), and the seeds of one sea state spread by up to 0.36 of the
-// Stokes drift (V2500 SS2 0.57-0.92).
+// first 100 s. Theory for a body small against the wavelength, one that follows the waves: it is
+// carried at the Stokes drift, here taken at the depth of its centre of buoyancy (0.065 m on
+// both vessels), from the same 64 components. The check is the issue's: the mean downwave drift
+// of each sea state (over its three seeds) within +-35 % of the Stokes drift; each seed must
+// drift downwave. One 15-minute record of a free hull is not enough for +-35 % per seed: the
+// hull's heading wanders (it turns beam-on, or not), and the seeds of one sea state spread by
+// up to 0.36 of the Stokes drift (V2500 SS2 0.57-0.92).
+//
+// A hull also reflects the waves short against it, and that adds a downwave force the Stokes
+// drift does not hold (reflection.hpp). The Otter stays head-on and its narrow bows reflect
+// little, so its whole model is checked against the Stokes drift. The V2500 turns beam-on
+// (the reflection's yaw moment makes head seas unstable) and its 2.4 m flat side reflects the
+// short waves of sea states 2 and 3: 2.8 N downwave in SS2 seed 1, against 0.7 N of drag without
+// it. So for the V2500 the Stokes check is of the strip model alone (wave_reflection off), and
+// the whole model must drift downwave at least as fast (V2500ReflectionAddsDownwaveDrift).
 // Measured (mean downwave drift / Stokes drift, seeds 1, 2, 3; mean):
-//   Otter  SS2 0.92 0.96 0.95 (0.95) | SS3 1.03 0.97 1.02 (1.01) | SS4 1.11 1.17 1.29 (1.19) |
-//          SS5 1.42 1.22 1.17 (1.27)
-//   V2500  SS2 0.89 0.92 0.57 (0.79) | SS3 1.05 0.77 0.79 (0.87) | SS4 1.22 1.17 1.35 (1.25) |
-//          SS5 0.94 1.53 1.30 (1.26)
+//   Otter  SS2 1.06 1.05 1.06 (1.05) | SS3 1.03 0.98 1.02 (1.01) | SS4 1.12 1.17 1.29 (1.19) |
+//          SS5 1.42 1.22 1.17 (1.27)   (without reflection: 0.95, 1.01, 1.19, 1.27)
+//   V2500  strips only: SS2 0.89 0.92 0.56 (0.79) | SS3 1.05 0.77 0.79 (0.87) | SS4 1.22 1.17
+//          1.35 (1.25) | SS5 0.94 1.53 1.30 (1.26)
+//          whole model: SS2 3.18 3.27 3.03 (3.16) | SS3 1.69 1.31 1.15 (1.38) | SS4 1.22 1.51
+//          1.03 (1.25) | SS5 1.33 1.53 1.30 (1.39)
 // Before the wave sample line went through the CG (issue 10, docs/WAVES.md §7; it swung with
 // the roll): V2500 SS2 -0.32 -0.37 -0.26 | SS3 0.58 0.61 0.54 | SS4 1.23 1.15 1.02 | SS5 1.84
 // 1.54 1.28, as measured by build/bin/wave_forces --free --hs HS --seed N --seconds 900 --skip
 // 100 (before issue 10: Otter 1.0-2.5, V2500 1.9-10 and negative in SS5).
-void free_drift_case(const std::string& name) {
-  const hydro::VesselParams& v = vessel(name);
+constexpr std::array<double, 4> kSeaStates = {0.5, 1.25, 2.5, 4.0};  // Hs of SS2-SS5, m
+
+// The mean drift / Stokes ratio of each sea state over seeds 1-3 (each seed checked downwave).
+std::array<double, 4> free_drift_ratios(const hydro::VesselParams& v, const std::string& label) {
   const double d = centre_of_buoyancy_depth(v);
-  for (double hs : {0.5, 1.25, 2.5, 4.0}) {
+  std::array<double, 4> out{};
+  for (size_t i = 0; i < kSeaStates.size(); ++i) {
+    const double hs = kSeaStates[i];
     double sum = 0.0;
     for (uint64_t seed : {1u, 2u, 3u}) {
       const hydro::WaveField waves = pm_sea(hs, seed);
       const RunResult r = run(v, &waves, kPi, Restraint::Free, 900.0, 100.0);
-      ASSERT_TRUE(r.finite);
+      EXPECT_TRUE(r.finite);
       const double us = stokes_drift(waves, d);
       const double ratio = r.mean_u_N / us;
-      std::cout << name << ": Hs " << hs << " m seed " << seed << ": drift " << r.mean_u_N
+      std::cout << label << ": Hs " << hs << " m seed " << seed << ": drift " << r.mean_u_N
                 << " m/s, Stokes " << us << " m/s at " << d << " m, ratio " << ratio << "\n";
-      EXPECT_GT(ratio, 0.0) << name << " Hs " << hs << " seed " << seed << " drifts upwave";
+      EXPECT_GT(ratio, 0.0) << label << " Hs " << hs << " seed " << seed << " drifts upwave";
       sum += ratio;
     }
-    std::cout << name << ": Hs " << hs << " m: mean ratio " << sum / 3.0 << "\n";
-    EXPECT_NEAR(sum / 3.0, 1.0, 0.35) << name << " Hs " << hs;
+    out[i] = sum / 3.0;
+    std::cout << label << ": Hs " << hs << " m: mean ratio " << out[i] << "\n";
+  }
+  return out;
+}
+
+void expect_stokes_drift(const std::array<double, 4>& ratios, const std::string& label) {
+  for (size_t i = 0; i < ratios.size(); ++i) {
+    EXPECT_NEAR(ratios[i], 1.0, 0.35) << label << " Hs " << kSeaStates[i];
   }
 }
 
-TEST(WaveTheoryLong, OtterFreeDriftIsTheStokesDrift) { free_drift_case("otter"); }
-TEST(WaveTheoryLong, V2500FreeDriftIsTheStokesDrift) { free_drift_case("v2500"); }
+hydro::VesselParams without_reflection(const std::string& name) {
+  hydro::VesselParams v = vessel(name);
+  v.hull_coefficients.wave_reflection = false;
+  return v;
+}
+
+TEST(WaveTheoryLong, OtterFreeDriftIsTheStokesDrift) {
+  expect_stokes_drift(free_drift_ratios(vessel("otter"), "otter"), "otter");
+}
+
+TEST(WaveTheoryLong, V2500StripFreeDriftIsTheStokesDrift) {
+  expect_stokes_drift(free_drift_ratios(without_reflection("v2500"), "v2500 strips"),
+                      "v2500 strips");
+}
+
+TEST(WaveTheoryLong, V2500ReflectionAddsDownwaveDrift) {
+  // The whole model drifts downwave in every seed, and in each sea state at least as fast as the
+  // Stokes check's lower edge (0.65); where the sea holds waves short against the hull (SS2, 3)
+  // the reflection carries it well beyond the strips' drift (above).
+  const std::array<double, 4> r = free_drift_ratios(vessel("v2500"), "v2500");
+  for (size_t i = 0; i < r.size(); ++i) EXPECT_GT(r[i], 0.65) << "Hs " << kSeaStates[i];
+  EXPECT_GT(r[0], 1.35) << "SS2: no reflection drift";
+}
 
 TEST(WaveTheoryLong, OtterFreeDriftIsDownwaveAndGrowsWithTheSea) {
   // What holds today (see above): the Otter drifts downwave, within a factor 1.5 of the Stokes

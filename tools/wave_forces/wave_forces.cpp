@@ -14,12 +14,16 @@
 //   --hold-heading (with --free): only the yaw spring, free in surge and sway (beam-on runs).
 //   --heading DEG: the vessel's (and the yaw spring's) heading; the waves travel north, so 180
 //     is head seas (the default), 90 beam seas (--beam), 135 bow-quartering, 0 following.
+//   --yaw-period S: the yaw spring's period (default 30 s; the regular-wave drift tests use 10 s
+//     to hold the heading against the reflection's yaw moment).
+//   --no-reflection: without the short-wave reflection drift (hull.wave_reflection: false).
 //   Also the heave, roll and pitch standard deviations, the largest roll and whether the
 //   vessel capsized (its deck below its keel at any time).
 //
 // Usage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] [--regular PERIOD]
 //          [--ka KA] [--beam] [--heading DEG] [--free] [--hold-heading] [--seed N] [--seconds S]
-//          [--skip S] [--dt S] [--current M/S] [--still-air]
+//          [--skip S] [--dt S] [--current M/S] [--still-air] [--no-reflection]
+//          [--yaw-period S]
 // Built by CMake as build/bin/wave_forces (or build/tools/...).
 #include <Eigen/Geometry>
 #include <cmath>
@@ -47,8 +51,9 @@ struct Options {
   std::string vessel = "v2500";
   double hs = 2.5, tp = 0.0;
   double regular_period = 0.0, ka = 0.05;
-  bool free = false, still_air = false, hold_heading = false;
+  bool free = false, still_air = false, hold_heading = false, no_reflection = false;
   double heading_deg = 180.0;  // the vessel's heading (the waves travel north): 180 head seas
+  double yaw_period = 30.0;    // s, the yaw spring's period
   int seed = 1;
   double seconds = 600.0, skip = 100.0, dt = 0.01, current = 0.0;
 };
@@ -57,7 +62,8 @@ struct Options {
   std::cerr << "wave_forces: " << why
             << "\nusage: wave_forces [--vessel v2500|otter|FILE] [--hs M] [--tp S] "
                "[--regular PERIOD] [--ka KA] [--beam] [--heading DEG] [--free] [--hold-heading] "
-               "[--seed N] [--seconds S] [--skip S] [--dt S] [--current M/S] [--still-air]\n";
+               "[--seed N] [--seconds S] [--skip S] [--dt S] [--current M/S] [--still-air] "
+               "[--no-reflection] [--yaw-period S]\n";
   std::exit(2);
 }
 
@@ -88,12 +94,19 @@ Options parse(int argc, char** argv) {
     } else if (a == "--heading") {
       o.heading_deg = val();
       if (!std::isfinite(o.heading_deg)) usage("--heading must be a finite number of degrees");
+    } else if (a == "--yaw-period") {
+      o.yaw_period = val();
+      if (!(o.yaw_period > 0.0) || !std::isfinite(o.yaw_period)) {
+        usage("--yaw-period must be a positive number of seconds");
+      }
     } else if (a == "--free") {
       o.free = true;
     } else if (a == "--hold-heading") {
       o.hold_heading = true;
     } else if (a == "--still-air") {
       o.still_air = true;
+    } else if (a == "--no-reflection") {
+      o.no_reflection = true;
     } else if (a == "--seed") {
       o.seed = static_cast<int>(val());
     } else if (a == "--seconds") {
@@ -137,9 +150,10 @@ constexpr double kRho = 1025.0, kG = 9.80665;
 // or east (beam seas, waves from starboard... travelling north onto its port side).
 constexpr double kWaveDir = 0.0;  // rad, travel direction: +x_N
 
-enum { kBuoy, kDrag, kInertia, kCoriolis, kDamping, kLift, kTerms };
+enum { kBuoy, kDrag, kInertia, kCoriolis, kDamping, kLift, kReflection, kTerms };
 const char* const kTermNames[kTerms] = {"buoyancy/FK",         "drag",    "Morison inertia",
-                                        "added-mass Coriolis", "damping", "lift"};
+                                        "added-mass Coriolis", "damping", "lift",
+                                        "reflection"};
 
 std::filesystem::path vessel_path(const Options& o) {
   std::filesystem::path vp = o.vessel;
@@ -195,13 +209,14 @@ struct Mooring {
   double r_lp = 0.0;
   Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
 
-  Mooring(const hydro::VesselParams& v, double psi_start, double dt, const Eigen::Vector3d& p0)
+  Mooring(const hydro::VesselParams& v, double psi_start, double dt, const Eigen::Vector3d& p0,
+          double yaw_period)
       : psi0(psi_start), a_lp(1.0 - std::exp(-dt / 20.0)), p_start(p0) {
     const double m1 = v.mass + v.hydrostatics.added_mass[0];
     k_h = m1 * std::pow(2.0 * kPi / 60.0, 2);
     c_h = 2.0 * 0.7 * std::sqrt(k_h * m1);
     const double i6 = v.inertia_cg_B(2, 2) + v.hydrostatics.added_mass[5];
-    k_y = i6 * std::pow(2.0 * kPi / 30.0, 2);
+    k_y = i6 * std::pow(2.0 * kPi / yaw_period, 2);
     c_y = 2.0 * 0.7 * std::sqrt(k_y * i6);
   }
 
@@ -223,16 +238,16 @@ struct Mooring {
 // The record after the start-up transient: means of the hull terms, mooring and motions.
 struct Record {
   Mean fx[kTerms], fy[kTerms], mz[kTerms];
-  Mean app_x, moor_x, moor_y, moor_mz, drift_u, drift_v, roll, pitch, heave;
+  Mean app_x, moor_x, moor_y, moor_mz, drift_u, drift_v, roll, pitch, heave, dpsi;
   double max_roll = 0.0;
   bool capsized = false;
 
   // One step: b is the state the step's forces were computed at.
   void add(PhysicsWorld& w, const hydro::BodyState& b, const Mooring& moor) {
     const hydro::HullDiagnostics& dg = w.hull_diagnostics();
-    const hydro::Wrench* terms[kTerms] = {&dg.buoyancy_wrench,     &dg.drag_wrench,
-                                          &dg.wave_inertia_wrench, &dg.coriolis_wrench,
-                                          &dg.damping_wrench,      &dg.lift_wrench};
+    const hydro::Wrench* terms[kTerms] = {
+        &dg.buoyancy_wrench, &dg.drag_wrench, &dg.wave_inertia_wrench, &dg.coriolis_wrench,
+        &dg.damping_wrench,  &dg.lift_wrench, &dg.reflection_wrench};
     for (int j = 0; j < kTerms; ++j) {
       const Eigen::Vector3d F_N = b.q_NB * terms[j]->F_B;
       const Eigen::Vector3d M_N = b.q_NB * terms[j]->M_B;
@@ -249,6 +264,7 @@ struct Record {
     drift_u.add(v_N.x());
     drift_v.add(v_N.y());
     roll.add(r2.rpy.x());
+    dpsi.add(std::remainder(r2.rpy.z() - moor.psi0, 2.0 * kPi));
     max_roll = std::max(max_roll, std::abs(r2.rpy.x()));
     if ((r2.q_NB.toRotationMatrix())(2, 2) < 0.0) capsized = true;  // deck below the keel
     pitch.add(r2.rpy.y());
@@ -312,7 +328,8 @@ void print_terms(const Options& o, const hydro::VesselParams& v, const Record& r
 int main(int argc, char** argv) try {
   using namespace usvsim;
   const Options o = parse(argc, argv);
-  const hydro::VesselParams v = load_vessel(vessel_path(o));
+  hydro::VesselParams v = load_vessel(vessel_path(o));
+  if (o.no_reflection) v.hull_coefficients.wave_reflection = false;
   double a_reg = 0.0;
   const hydro::WaveField waves = make_waves(o, a_reg);
   hydro::CurrentModel current = make_current(o);
@@ -325,7 +342,7 @@ int main(int argc, char** argv) try {
   pose.psi = o.heading_deg * kPi / 180.0;  // 180: head seas, bow to the south, into the waves
   PhysicsWorld w(v, env, {}, o.dt, pose);
 
-  Mooring moor(v, pose.psi, o.dt, w.reference().p_NR_N);
+  Mooring moor(v, pose.psi, o.dt, w.reference().p_NR_N, o.yaw_period);
   Record rec;
   const int n = static_cast<int>(std::lround(o.seconds / o.dt));
   const int n0 = static_cast<int>(std::lround(o.skip / o.dt));
@@ -356,6 +373,8 @@ int main(int argc, char** argv) try {
   std::printf("  heave std %.4g m, roll std %.4g deg, pitch std %.4g deg, max |roll| %.4g deg%s\n",
               rec.heave.std(), rec.roll.std() * 180.0 / kPi, rec.pitch.std() * 180.0 / kPi,
               rec.max_roll * 180.0 / kPi, rec.capsized ? ", CAPSIZED" : "");
+  std::printf("  mean heading offset %.3g deg (yaw spring period %.3g s)\n",
+              rec.dpsi.mean() * 180.0 / kPi, o.yaw_period);
   if (o.free) print_free_drift(o, v, waves, w, rec, (p_end.x() - p_at_skip.x()) / span);
   print_terms(o, v, rec, a_reg);
   return 0;

@@ -69,7 +69,10 @@
 //    position already the actual one, a hull that follows the orbits sees the Lagrangian mean
 //    velocity, i.e. drifts with the Stokes drift;
 //  - the added-mass force is linear (heading frame, yaw-rate centripetal terms only; see
-//    added_mass_scaled(q) and frame_terms(q)).
+//    added_mass_scaled(q) and frame_terms(q));
+//  - the mean force of the short waves the hull reflects, which strip theory has no wave for, is
+//    added from the asymptotic short-wave formula with Fujii & Takahashi's draft factor
+//    (reflection.hpp; HullCoefficients::wave_reflection), scaled by f, in H, at the waterline.
 //
 // Added mass is applied STABLY (DESIGN.md §4.2): not as -A a with the previous step's
 // acceleration, but by scaling the net body-axis force and moment (gravity, applied by the
@@ -89,6 +92,7 @@
 
 #include "usvsim/hydro/current.hpp"
 #include "usvsim/hydro/radiation.hpp"
+#include "usvsim/hydro/reflection.hpp"
 #include "usvsim/hydro/vessel.hpp"
 #include "usvsim/hydro/waves.hpp"
 
@@ -191,6 +195,7 @@ struct HullDiagnostics {
   Wrench coriolis_wrench;      // added-mass Coriolis / Munk terms
   Wrench damping_wrench;       // heave/roll/pitch damping and the extra CG damping
   Wrench lift_wrench;          // hull trailing-edge and fin lift
+  Wrench reflection_wrench;    // short-wave reflection drift (reflection.hpp)
 };
 
 // The memory of the radiation force (radiation.hpp): the two states of the roll model and the
@@ -285,6 +290,8 @@ class HullModel {
                      Eigen::Vector3d& F, Eigen::Vector3d& M, RadiationState* rad) const;
   void lift_terms(const StepContext& c, double fsub, const Eigen::Vector3d& v_r, Eigen::Vector3d& F,
                   Eigen::Vector3d& M) const;
+  void reflection_terms(const StepContext& c, const WaterSurfaceView& water, double fsub,
+                        Eigen::Vector3d& F, Eigen::Vector3d& M) const;
 
   FluidProperties fluid_;
   HullCoefficients coef_;
@@ -302,6 +309,8 @@ class HullModel {
   std::vector<double> sec_area_eq_, sec_yc_eq_, sec_zc_eq_, sec_depth_eq_;
   // Roll radiation model (radiation.hpp).
   RadiationFit rad_roll_;
+  // Short-wave reflection drift (reflection.hpp); empty with wave_reflection off.
+  WaveReflection reflection_;
   bool evenly_spaced_ = false;
   double spacing_ = 0.0;
 };

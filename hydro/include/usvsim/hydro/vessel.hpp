@@ -127,6 +127,9 @@ struct HullCoefficients {
   // Slender-body lift of the hull at its trailing edge (hull.hpp): the counterpart of the Munk
   // moment for a hull whose flow separates at the stern (a transom).
   bool hull_lift = true;
+  // The mean drift force of the short waves the hull reflects (reflection.hpp): the part of the
+  // second-order wave force that strip theory, having no diffracted wave, lacks.
+  bool wave_reflection = true;
   std::vector<FinParams> fins;
 };
 
