@@ -73,6 +73,15 @@ add_test(NAME tools.wave_forces_heading
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.wave_forces_heading PROPERTIES LABELS unit)
 
+# Its reflection row (docs/WAVES.md §9): downwave (positive along the waves) in short head
+# waves with the term, zero with --no-reflection; a yaw spring period that is not positive is
+# refused with exit 2.
+add_test(NAME tools.wave_forces_reflection
+  COMMAND sh -c "\"$1\" --regular 1.5 --ka 0.05 --seconds 60 --skip 20 --yaw-period 10 | grep -Eq '^  reflection +[0-9]+[.][0-9]*[1-9]' && \"$1\" --regular 1.5 --ka 0.05 --seconds 60 --skip 20 --no-reflection | grep -Eq '^  reflection +0[.]0000 +0[.]0000' && { \"$1\" --yaw-period 0 2>/dev/null; test $? -eq 2; }" _
+    $<TARGET_FILE:wave_forces>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools.wave_forces_reflection PROPERTIES LABELS unit)
+
 # tools/tune.py's start point is the plugins' key table (ABI 1.4, `usvsim plugins --config`).
 add_test(NAME python.tune_start
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider

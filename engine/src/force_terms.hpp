@@ -39,6 +39,7 @@ struct ForceInputs {
   const Eigen::Vector3d& external_M_N;  // N m
   hydro::HullDiagnostics& diag;
   hydro::RadiationState& rad;  // the hull's radiation memory (hull.hpp), read and written
+  const hydro::ReflectionSea* reflection;  // the reflection drift's per-run part (or nullptr)
 };
 
 // Buoyancy, Froude-Krylov, drag, resistance, C_A, damping, lift (HullModel::compute).
@@ -48,6 +49,7 @@ struct Hull {
     hydro::WaterSurfaceView water;
     water.waves = in.env.waves;
     water.current = in.env.current;
+    water.reflection = in.reflection;
     in.hull.compute(in.s, water, in.t, w, &in.diag, &in.rad);
   }
 };

@@ -78,7 +78,8 @@ struct PhysicsWorld::Impl {
   double draft;  // m, at equilibrium
   Eigen::Vector3d r_cg;
   hydro::HullDiagnostics diag;
-  hydro::RadiationState rad;  // radiation memory (hull.hpp), advanced once per step
+  hydro::RadiationState rad;        // radiation memory (hull.hpp), advanced once per step
+  hydro::ReflectionSea reflection;  // the reflection drift's per-run part (reflection.hpp)
   hydro::Wrench applied;
   std::array<hydro::Wrench, forces::kCount> term_wrench{};  // each term's last wrench
   Eigen::Vector3d external_N = Eigen::Vector3d::Zero();
@@ -104,7 +105,9 @@ struct PhysicsWorld::Impl {
         dt(step),
         mass(v.mass),
         draft(v.hydrostatics.draft),
-        r_cg(v.r_cg_B) {}
+        r_cg(v.r_cg_B) {
+    if (env.waves != nullptr) reflection = hydro::ReflectionSea(hull.reflection(), *env.waves);
+  }
 
   static void pre_tick(btDynamicsWorld* w, btScalar step) {
     static_cast<Impl*>(w->getWorldUserInfo())->apply_forces(static_cast<double>(step));
@@ -124,8 +127,10 @@ struct PhysicsWorld::Impl {
   // The force terms of force_terms.hpp in order, summed, then scaled for the added mass.
   void apply_forces(double /*step*/) {
     const hydro::BodyState s = state();
-    const forces::ForceInputs in{s,    t,          env,          hull, thrusters, windage,
-                                 r_cg, external_N, external_M_N, diag, rad};
+    const forces::ForceInputs in{s,    t,          env,
+                                 hull, thrusters,  windage,
+                                 r_cg, external_N, external_M_N,
+                                 diag, rad,        reflection.empty() ? nullptr : &reflection};
     hydro::Wrench net;
     forces::for_each_term([&](auto i, auto term) {
       hydro::Wrench& w = term_wrench[i];

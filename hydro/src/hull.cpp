@@ -410,7 +410,12 @@ inline void HullModel::reflection_terms(const StepContext& c, const WaterSurface
                                         double fsub, Eigen::Vector3d& F, Eigen::Vector3d& M) const {
   if (!c.have_waves || reflection_.empty()) return;
   Eigen::Vector3d F_H, M_H;
-  reflection_.wrench_H(*water.waves, std::atan2(c.sh, c.ch), c.rho, fluid_.g, F_H, M_H);
+  const double psi = std::atan2(c.sh, c.ch);
+  if (water.reflection != nullptr) {
+    reflection_.wrench_H(*water.reflection, psi, c.rho, fluid_.g, F_H, M_H);
+  } else {
+    reflection_.wrench_H(*water.waves, psi, c.rho, fluid_.g, F_H, M_H);
+  }
   F += fsub * (c.R_BH * F_H);
   M += fsub * (c.R_BH * M_H);
 }

@@ -14,7 +14,8 @@ using detail::kPi;
 namespace {
 
 // ln(1.5 k T) range of the draft-factor table: below it alpha_T < 3e-8 (its small-x form
-// pi^2 x^4 / 4 is used), above it alpha_T = 1 to 1e-25.
+// pi^2 x^4 / 4 is used), above it alpha_T = 1 to 1e-25. (The logarithm per look-up costs
+// nothing in a run: ReflectionSea looks each component up once.)
 constexpr double kLnXMin = -4.605170185988091;  // ln 0.01
 constexpr double kLnXMax = 3.401197381662155;   // ln 30
 
@@ -261,31 +262,81 @@ double WaveReflection::draft_factor(double k) const {
   return (1.0 - f) * alpha_[ui] + f * alpha_[ui + 1];
 }
 
-void WaveReflection::wrench_H(const WaveField& waves, double psi, double rho, double g,
-                              Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const {
+template <class Weight>
+void WaveReflection::sum_components(std::size_t n, Weight weight, double psi, double rho, double g,
+                                    Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const {
   F_H.setZero();
   M_H.setZero();
-  if (!built_ || waves.empty()) return;
+  if (!built_ || n == 0) return;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   // Components of one direction share one table look-up (all of a long-crested sea).
   double group = 0.0, group_dir = 0.0, half_extent = 0.0;
   bool open = false;
-  for (std::size_t j = 0; j < waves.size(); ++j) {
-    const WaveComponent c = waves.component(j);
-    if (!open || c.direction != group_dir) {
+  for (std::size_t j = 0; j < n; ++j) {
+    double w = 0.0, k = 0.0, dir = 0.0;
+    weight(j, w, k, dir);
+    if (!open || dir != group_dir) {
       if (open) sum += group * coefficients(group_dir - psi);
       group = 0.0;
-      group_dir = c.direction;
+      group_dir = dir;
       half_extent = 0.5 * extent_at(group_dir - psi);
       open = true;
     }
-    group += c.amplitude * c.amplitude * draft_factor(c.k) * following_factor(c.k * half_extent);
+    group += w * following_factor(k * half_extent);
   }
   if (open) sum += group * coefficients(group_dir - psi);
   const double q = 0.5 * rho * g;
   F_H = Eigen::Vector3d(q * sum.x(), q * sum.y(), 0.0);
   // The force acts at the waterline, z_arm below the CG along z: r x F with r = (., ., z_arm).
   M_H = Eigen::Vector3d(-z_arm_ * F_H.y(), z_arm_ * F_H.x(), q * sum.z());
+}
+
+void WaveReflection::wrench_H(const WaveField& waves, double psi, double rho, double g,
+                              Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const {
+  auto weight = [&](std::size_t j, double& w, double& k, double& dir) {
+    const WaveComponent c = waves.component(j);
+    w = c.amplitude * c.amplitude * draft_factor(c.k);
+    k = c.k;
+    dir = c.direction;
+  };
+  sum_components(waves.size(), weight, psi, rho, g, F_H, M_H);
+}
+
+void WaveReflection::wrench_H(const ReflectionSea& sea, double psi, double rho, double g,
+                              Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const {
+  if (sea.long_crested_ && built_) {
+    // One direction: the same sum as sum_components' single group, in the same order, without
+    // its per-component direction test.
+    const double dir = sea.dir_[0];
+    const double half_extent = 0.5 * extent_at(dir - psi);
+    double group = 0.0;
+    for (std::size_t j = 0; j < sea.w_.size(); ++j) {
+      group += sea.w_[j] * following_factor(sea.k_[j] * half_extent);
+    }
+    const Eigen::Vector3d sum = group * coefficients(dir - psi);
+    const double q = 0.5 * rho * g;
+    F_H = Eigen::Vector3d(q * sum.x(), q * sum.y(), 0.0);
+    M_H = Eigen::Vector3d(-z_arm_ * F_H.y(), z_arm_ * F_H.x(), q * sum.z());
+    return;
+  }
+  auto weight = [&](std::size_t j, double& w, double& k, double& dir) {
+    w = sea.w_[j];
+    k = sea.k_[j];
+    dir = sea.dir_[j];
+  };
+  sum_components(sea.w_.size(), weight, psi, rho, g, F_H, M_H);
+}
+
+ReflectionSea::ReflectionSea(const WaveReflection& hull, const WaveField& waves) {
+  if (hull.empty()) return;
+  for (std::size_t j = 0; j < waves.size(); ++j) {
+    const WaveComponent c = waves.component(j);
+    w_.push_back(c.amplitude * c.amplitude * hull.draft_factor(c.k));
+    k_.push_back(c.k);
+    dir_.push_back(c.direction);
+  }
+  long_crested_ = !dir_.empty();
+  for (double d : dir_) long_crested_ = long_crested_ && d == dir_[0];
 }
 
 }  // namespace usvsim::hydro

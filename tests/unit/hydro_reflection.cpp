@@ -208,6 +208,15 @@ TEST(WaveReflection, HullModelAppliesItInTheWaves) {
   const double z_arm = 0.3 - 200.0 / (fl.rho * 2.0 * 0.8) - p.r_cg_B.z();
   EXPECT_NEAR(dg.reflection_wrench.M_B.y(), z_arm * dg.reflection_wrench.F_B.x(), 1e-6);
 
+  // The per-run precomputed part (as PhysicsWorld holds it) gives the same wrench, bit for bit.
+  const ReflectionSea sea(hull.reflection(), waves);
+  WaterSurfaceView view_sea = view;
+  view_sea.reflection = &sea;
+  Wrench out_sea;
+  hull.compute(s, view_sea, 0.0, out_sea);
+  EXPECT_EQ(out_sea.F_B, out.F_B);
+  EXPECT_EQ(out_sea.M_B, out.M_B);
+
   VesselParams q = p;
   q.hull_coefficients.wave_reflection = false;
   const HullModel off(q, q.hydrostatics);
@@ -216,6 +225,34 @@ TEST(WaveReflection, HullModelAppliesItInTheWaves) {
   off.compute(s, view, 0.0, out_off, &dg_off);
   EXPECT_EQ(dg_off.reflection_wrench.F_B.norm(), 0.0);
   EXPECT_NEAR((out.F_B - out_off.F_B - dg.reflection_wrench.F_B).norm(), 0.0, 1e-9);
+}
+
+TEST(WaveReflection, PrecomputedSeaMatchesTheFieldInShortCrestedWaves) {
+  // Spread directions (cos-2s, s = 4): every component has its own direction, so the sum looks
+  // up the table per component; the precomputed part must give the same wrench, bit for bit,
+  // and a non-zero one in sea state 2 (its short waves reach the box's draft factor).
+  VesselParams p = prism({{-0.4, 0.3}, {0.4, 0.3}, {0.4, -0.3}, {-0.4, -0.3}}, 2.0, 200.0, 20);
+  p.hydrostatics = compute_hydrostatics(p);
+  WaveSpec spec;
+  spec.kind = SpectrumKind::PiersonMoskowitz;
+  spec.hs = 0.5;
+  spec.spreading_s = 4.0;
+  const WaveField waves = WaveField::build(spec, 7);
+  const HullModel hull(p, p.hydrostatics);
+  BodyState s;
+  s.p_NC_N = Eigen::Vector3d(0.0, 0.0, p.hydrostatics.z_ref + p.r_cg_B.z());
+  s.q_NB = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  WaterSurfaceView view;
+  view.waves = &waves;
+  Wrench a, b;
+  HullDiagnostics dg;
+  hull.compute(s, view, 3.0, a, &dg);
+  const ReflectionSea sea(hull.reflection(), waves);
+  view.reflection = &sea;
+  hull.compute(s, view, 3.0, b);
+  EXPECT_EQ(a.F_B, b.F_B);
+  EXPECT_EQ(a.M_B, b.M_B);
+  EXPECT_GT(dg.reflection_wrench.F_B.norm(), 0.0);
 }
 
 }  // namespace

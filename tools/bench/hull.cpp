@@ -2,7 +2,8 @@
 // dt = 0.01 s with >= 30 hull sections at >= 2000x real time on one core, i.e. a full step in
 // <= 5 us). Run: build/bin/bench_hull (configure with -DUSVSIM_BUILD_BENCH=ON).
 //   BM_HullCompute/<vessel>     HullModel::compute alone (calm water, moving and heeled)
-//   BM_HullComputeWaves         the same in a 64-component Pierson-Moskowitz sea
+//   BM_HullComputeWaves         the same in a 64-component Pierson-Moskowitz sea (Hs 0.5 m),
+//                               with the reflection drift's per-run part as PhysicsWorld has it
 //   BM_PhysicsStep/<vessel>     one PhysicsWorld::step (thrusters + hull + Bullet), calm water
 //   BM_Run600s                  a whole 600 s zig-zag at dt = 0.01 s; reports real_time_factor
 #include <benchmark/benchmark.h>
@@ -65,6 +66,9 @@ void BM_HullComputeWaves(benchmark::State& st) {
   const auto field = usvsim::hydro::WaveField::build(spec, 42);
   usvsim::hydro::WaterSurfaceView water;
   water.waves = &field;
+  // The reflection drift's per-run part, as PhysicsWorld builds it once per run.
+  const usvsim::hydro::ReflectionSea sea(h.reflection(), field);
+  water.reflection = &sea;
   const usvsim::hydro::BodyState s = moving_state(h);
   usvsim::hydro::Wrench w;
   double t = 0.0;

@@ -105,6 +105,9 @@ struct WaterSurfaceView {
   const WaveField* waves = nullptr;
   const CurrentModel* current = nullptr;
   Eigen::Vector3d current_N = Eigen::Vector3d::Zero();  // m/s, used when current == nullptr
+  // Optional: the reflection drift's per-run part for `waves` and this hull (reflection.hpp),
+  // built once by the caller (PhysicsWorld); without it compute() forms it every step.
+  const ReflectionSea* reflection = nullptr;
 };
 
 // Result of clipping one section polygon by a half-plane.
@@ -229,6 +232,8 @@ class HullModel {
   void advance_radiation(RadiationState& rad, double dt) const;
   // The roll radiation model (about the CG).
   [[nodiscard]] const RadiationFit& roll_radiation() const { return rad_roll_; }
+  // The short-wave reflection drift's tables (empty with wave_reflection off).
+  [[nodiscard]] const WaveReflection& reflection() const { return reflection_; }
 
   // Scales the net wrench about the CG (all forces, gravity included) per body axis by
   // m/(m + f A_ii) and I_ii/(I_ii + f A_ii) (f = added_mass_factor from compute()).

@@ -78,6 +78,24 @@ std::vector<WaterlineContour> equilibrium_waterline(const VesselParams& p,
                                                     const HydrostaticSummary& hs,
                                                     double* z_wl_B = nullptr);
 
+class WaveReflection;
+
+// What WaveReflection::wrench_H needs of a wave field that does not change over a run, computed
+// once (PhysicsWorld holds one): per component a^2 alpha_T(k), k and the travel direction, in
+// arrays. wrench_H with it gives bit for bit what it gives from the field itself, without the
+// per-step table look-up of alpha_T.
+class ReflectionSea {
+ public:
+  ReflectionSea() = default;
+  ReflectionSea(const WaveReflection& hull, const WaveField& waves);
+  [[nodiscard]] bool empty() const { return w_.empty(); }
+
+ private:
+  friend class WaveReflection;
+  std::vector<double> w_, k_, dir_;
+  bool long_crested_ = false;  // every component travels the same way
+};
+
 class WaveReflection {
  public:
   static constexpr int kDirections = 360;  // table step 1 deg
@@ -111,8 +129,16 @@ class WaveReflection {
   // and moment M_H about the CG. No allocation.
   void wrench_H(const WaveField& waves, double psi, double rho, double g, Eigen::Vector3d& F_H,
                 Eigen::Vector3d& M_H) const;
+  // The same from the precomputed field (built from this hull and the same waves).
+  void wrench_H(const ReflectionSea& sea, double psi, double rho, double g, Eigen::Vector3d& F_H,
+                Eigen::Vector3d& M_H) const;
 
  private:
+  // The per-component sum of wrench_H; weight(j) gives (a^2 alpha_T, k, direction).
+  template <class Weight>
+  void sum_components(std::size_t n, Weight weight, double psi, double rho, double g,
+                      Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const;
+
   struct Segment {
     Eigen::Vector2d a, b, mid, n;  // end points, midpoint, outward unit normal
     double len = 0.0;
