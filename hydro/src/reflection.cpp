@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "hull_internal.hpp"
 
@@ -229,24 +230,27 @@ double WaveReflection::following_factor(double u) const {
   return (1.0 - f) * follow_[ui] + f * follow_[ui + 1];
 }
 
-double WaveReflection::extent_at(double beta) const {
+namespace {
+
+// The direction table's cell of beta (any angle, rad): index i in [0, n) and weight f of i + 1.
+std::pair<std::size_t, double> direction_cell(double beta, int n) {
   double u = beta / (2.0 * kPi);
   u -= std::floor(u);
-  const double x = u * kDirections;
-  const int i = std::min(static_cast<int>(x), kDirections - 1);
-  const double f = x - i;
-  const auto ui = static_cast<std::size_t>(i);
-  return (1.0 - f) * extent_[ui] + f * extent_[ui + 1];
+  const double x = u * n;
+  const int i = std::min(static_cast<int>(x), n - 1);
+  return {static_cast<std::size_t>(i), x - i};
+}
+
+}  // namespace
+
+double WaveReflection::extent_at(double beta) const {
+  const auto [i, f] = direction_cell(beta, kDirections);
+  return (1.0 - f) * extent_[i] + f * extent_[i + 1];
 }
 
 Eigen::Vector3d WaveReflection::coefficients(double beta) const {
-  double u = beta / (2.0 * kPi);
-  u -= std::floor(u);
-  const double x = u * kDirections;
-  const int i = std::min(static_cast<int>(x), kDirections - 1);
-  const double f = x - i;
-  const auto ui = static_cast<std::size_t>(i);
-  return (1.0 - f) * table_[ui] + f * table_[ui + 1];
+  const auto [i, f] = direction_cell(beta, kDirections);
+  return (1.0 - f) * table_[i] + f * table_[i + 1];
 }
 
 double WaveReflection::draft_factor(double k) const {
