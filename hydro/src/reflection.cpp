@@ -138,8 +138,7 @@ std::vector<WaterlineContour> equilibrium_waterline(const VesselParams& p,
 WaveReflection::WaveReflection(const std::vector<WaterlineContour>& contours,
                                const Eigen::Vector2d& cg_xy, double z_arm, double draft)
     : cg_(cg_xy), z_arm_(z_arm), draft_(draft) {
-  for (std::size_t ci = 0; ci < contours.size(); ++ci) {
-    const WaterlineContour& c = contours[ci];
+  for (const WaterlineContour& c : contours) {
     const std::size_t m = c.size();
     if (m < 3) continue;
     double area2 = 0.0;  // twice the signed area in (x, y)
@@ -159,7 +158,6 @@ WaveReflection::WaveReflection(const std::vector<WaterlineContour>& contours,
       // Counter-clockwise (area > 0): the outside is to the right of the edge, (t_y, -t_x).
       sg.n = orient * Eigen::Vector2d(t.y(), -t.x()) / sg.len;
       sg.mid = 0.5 * (sg.a + sg.b);
-      sg.contour = static_cast<int>(ci);
       seg_.push_back(sg);
     }
   }
@@ -289,6 +287,11 @@ void WaveReflection::sum_components(std::size_t n, Weight weight, double psi, do
     group += w * following_factor(k * half_extent);
   }
   if (open) sum += group * coefficients(group_dir - psi);
+  to_wrench(sum, rho, g, F_H, M_H);
+}
+
+void WaveReflection::to_wrench(const Eigen::Vector3d& sum, double rho, double g,
+                               Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const {
   const double q = 0.5 * rho * g;
   F_H = Eigen::Vector3d(q * sum.x(), q * sum.y(), 0.0);
   // The force acts at the waterline, z_arm below the CG along z: r x F with r = (., ., z_arm).
@@ -317,10 +320,7 @@ void WaveReflection::wrench_H(const ReflectionSea& sea, double psi, double rho, 
     for (std::size_t j = 0; j < sea.w_.size(); ++j) {
       group += sea.w_[j] * following_factor(sea.k_[j] * half_extent);
     }
-    const Eigen::Vector3d sum = group * coefficients(dir - psi);
-    const double q = 0.5 * rho * g;
-    F_H = Eigen::Vector3d(q * sum.x(), q * sum.y(), 0.0);
-    M_H = Eigen::Vector3d(-z_arm_ * F_H.y(), z_arm_ * F_H.x(), q * sum.z());
+    to_wrench(group * coefficients(dir - psi), rho, g, F_H, M_H);
     return;
   }
   auto weight = [&](std::size_t j, double& w, double& k, double& dir) {

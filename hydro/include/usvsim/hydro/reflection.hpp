@@ -138,11 +138,13 @@ class WaveReflection {
   template <class Weight>
   void sum_components(std::size_t n, Weight weight, double psi, double rho, double g,
                       Eigen::Vector3d& F_H, Eigen::Vector3d& M_H) const;
+  // F_H, M_H from the summed coefficients (per unit 1/2 rho g), applied at the waterline.
+  void to_wrench(const Eigen::Vector3d& sum, double rho, double g, Eigen::Vector3d& F_H,
+                 Eigen::Vector3d& M_H) const;
 
   struct Segment {
     Eigen::Vector2d a, b, mid, n;  // end points, midpoint, outward unit normal
     double len = 0.0;
-    int contour = 0;
   };
   std::vector<Segment> seg_;
   Eigen::Vector2d cg_ = Eigen::Vector2d::Zero();
