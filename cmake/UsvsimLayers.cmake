@@ -1,9 +1,8 @@
 # Configure-time check of the engine layering (docs/ARCHITECTURE.md, "Layers").
 #
-# usvsim_check_layers(ENGINE_DIR layer1 layer2 ...) takes the layers bottom to top; for each
-# layer L the caller has set USVSIM_LAYER_<L>_SOURCES (full paths of its .cpp files) and
-# USVSIM_LAYER_<L>_HEADERS (names of the headers it owns in ENGINE_DIR/include/usvsim). It
-# fails the configure when
+# usvsim_check_layers(ENGINE_DIR layer1 layer2 ...) takes the layers bottom to top. Layer L is
+# the folder ENGINE_DIR/L: it owns the public headers ENGINE_DIR/L/include/usvsim/*.hpp, and its
+# files are those headers and ENGINE_DIR/L/src/*.cpp|*.hpp. It fails the configure when
 #   - a source or header of a layer includes "usvsim/NAME.hpp" owned by a higher layer, or a
 #     header that no layer owns (a new header must be given a layer);
 #   - a layer's link closure contains a higher layer;
@@ -50,9 +49,14 @@ function(usvsim_check_layers engine_dir)
   # Which layer owns each header.
   set(_i 0)
   foreach(_layer ${_layers})
-    foreach(_h ${USVSIM_LAYER_${_layer}_HEADERS})
+    file(GLOB _headers CONFIGURE_DEPENDS ${engine_dir}/${_layer}/include/usvsim/*.hpp)
+    set(_files_${_layer} ${_headers})
+    file(GLOB _sources CONFIGURE_DEPENDS ${engine_dir}/${_layer}/src/*.cpp ${engine_dir}/${_layer}/src/*.hpp)
+    list(APPEND _files_${_layer} ${_sources})
+    foreach(_path ${_headers})
+      get_filename_component(_h ${_path} NAME_WE)
       if(DEFINED _owner_${_h})
-        message(FATAL_ERROR "usvsim layers: usvsim/${_h}.hpp is listed in two layers")
+        message(FATAL_ERROR "usvsim layers: usvsim/${_h}.hpp is in two layers")
       endif()
       set(_owner_${_h} ${_i})
     endforeach()
@@ -63,11 +67,7 @@ function(usvsim_check_layers engine_dir)
   set(_i 0)
   foreach(_layer ${_layers})
     # Includes: a file may include the headers of its own layer and of the layers below.
-    set(_files ${USVSIM_LAYER_${_layer}_SOURCES})
-    foreach(_h ${USVSIM_LAYER_${_layer}_HEADERS})
-      list(APPEND _files ${engine_dir}/include/usvsim/${_h}.hpp)
-    endforeach()
-    foreach(_f ${_files})
+    foreach(_f ${_files_${_layer}})
       set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_f})
       file(STRINGS ${_f} _incs REGEX "^#include \"usvsim/[a-z0-9_]+\\.hpp\"")
       foreach(_inc ${_incs})

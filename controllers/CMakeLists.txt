@@ -22,10 +22,17 @@ function(usvsim_add_controller name)
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
   target_link_libraries(usvsim_controller_${name} PRIVATE usvsim_controller_abi usvsim_ctrl_blocks usvsim_project)
   install(TARGETS usvsim_controller_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/usvsim)
+  add_dependencies(usvsim_controllers usvsim_controller_${name})
 endfunction()
 
-foreach(_ctrl adrc adrc_model pid)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_ctrl}/CMakeLists.txt)
-    add_subdirectory(${_ctrl})
+# usvsim_controllers builds every in-tree plugin: the CLI, the Python module and the tests that
+# load plugins depend on it. Each folder controllers/NAME/ with a CMakeLists.txt is a plugin
+# (blocks/, include/ and the out-of-tree examples/ are not).
+add_custom_target(usvsim_controllers)
+file(GLOB _ctrl_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_dir ${_ctrl_dirs})
+  get_filename_component(_name ${_dir} NAME)
+  if(IS_DIRECTORY ${_dir} AND EXISTS ${_dir}/CMakeLists.txt AND NOT _name STREQUAL "examples")
+    add_subdirectory(${_name})
   endif()
 endforeach()

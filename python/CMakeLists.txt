@@ -19,11 +19,7 @@ endforeach()
 add_custom_target(usvsim_python ALL DEPENDS ${_usvsim_py_out})
 add_dependencies(_usvsim usvsim_python)
 # A Python run looks for plugins in build/lib (the package adds it to USVSIM_PLUGIN_PATH).
-foreach(_ctrl adrc pid)
-  if(TARGET usvsim_controller_${_ctrl})
-    add_dependencies(_usvsim usvsim_controller_${_ctrl})
-  endif()
-endforeach()
+add_dependencies(_usvsim usvsim_controllers)
 
 install(TARGETS _usvsim LIBRARY DESTINATION ${USVSIM_PYTHON_INSTALL_DIR}/usvsim)
 install(FILES ${_usvsim_py} DESTINATION ${USVSIM_PYTHON_INSTALL_DIR}/usvsim)

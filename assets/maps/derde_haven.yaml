@@ -44,7 +44,7 @@ routes:
   # The paper-like route: straight legs joined by three 90 deg corners and two acute turns
   # (about 41 deg between the legs, a heading change of 139 deg), legs heading S, E, N, W,
   # SE and W. Waypoint polyline 849 m; after filleting with the auto radius at 1.4 m/s
-  # (R = 7.84 m, rule in engine/include/usvsim/path.hpp) the path is about 793 m long and
+  # (R = 7.84 m, rule in engine/planning/include/usvsim/path.hpp) the path is about 793 m long and
   # stays at least 25 m from every quay (tests/unit/map.cpp checks >= 20 m).
   paper:
     description: >-

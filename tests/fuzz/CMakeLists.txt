@@ -8,16 +8,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 get_filename_component(_root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-file(GLOB _hydro ${_root}/hydro/src/*.cpp)
-add_executable(fuzz_loaders fuzz_loaders.cpp
-  ${_root}/engine/src/diagnostic.cpp ${_root}/engine/src/clearance.cpp
-  ${_root}/engine/src/yaml_reader.cpp ${_root}/engine/src/yaml_prescan.cpp
-  ${_root}/engine/src/scenario.cpp
-  ${_root}/engine/src/map.cpp ${_root}/engine/src/vessel_asset.cpp ${_root}/engine/src/path.cpp
-  ${_root}/engine/src/dubins.cpp ${_root}/engine/src/guidance.cpp ${_root}/engine/src/allocation.cpp
-  ${_hydro})
-target_include_directories(fuzz_loaders PRIVATE ${_root}/engine/include ${_root}/hydro/include
-  ${_root}/controllers/include)
+# The loaders are the config layer, and the mission checks of the planning layer: both
+# folders whole, with hydro/.
+file(GLOB _sources ${_root}/hydro/src/*.cpp ${_root}/engine/config/src/*.cpp
+  ${_root}/engine/planning/src/*.cpp)
+add_executable(fuzz_loaders fuzz_loaders.cpp ${_sources})
+target_include_directories(fuzz_loaders PRIVATE ${_root}/engine/config/include
+  ${_root}/engine/planning/include ${_root}/hydro/include ${_root}/controllers/include)
 target_compile_options(fuzz_loaders PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=undefined)
 target_link_options(fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,4 +1,4 @@
-// The controller plugin host (engine/include/usvsim/plugin_host.hpp) with the real "adrc"
+// The controller plugin host (engine/sim/include/usvsim/plugin_host.hpp) with the real "adrc"
 // and "pid" plugins and the deliberately broken test plugins of tests/plugins/, plus a
 // closed-loop sanity check of both controllers on a simple 3-DOF plant through the mixer.
 #include "usvsim/plugin_host.hpp"

@@ -12,10 +12,13 @@
 #   usvsim_controller_test_badkeys      its key table (ABI 1.4) lists a key twice
 # Written in C: they also prove that controller_abi.h is valid C.
 set(_usvsim_test_plugin_dir ${PROJECT_BINARY_DIR}/tests/plugins)
+# usvsim_test_plugins builds all of them (the integration and regression tests depend on it).
+add_custom_target(usvsim_test_plugins)
 # usvsim_test_plugin(TARGET SOURCE TESTS...): a C11 plugin module in that folder, its
 # warnings errors, built before the TESTS that load it.
 function(usvsim_test_plugin _tgt _src)
   add_library(${_tgt} MODULE ${_src})
+  add_dependencies(usvsim_test_plugins ${_tgt})
   set_target_properties(${_tgt} PROPERTIES PREFIX "" C_STANDARD 11 C_STANDARD_REQUIRED ON
     C_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${_usvsim_test_plugin_dir})
   target_compile_options(${_tgt} PRIVATE -Wall -Wextra -Werror)
@@ -55,11 +58,7 @@ endforeach()
 # The host test also loads the real plugins; the example test installs the whole build.
 foreach(_t integration_plugin_host integration_example_plugin)
   if(TARGET ${_t})
-    foreach(_ctrl adrc adrc_model pid)
-      if(TARGET usvsim_controller_${_ctrl})
-        add_dependencies(${_t} usvsim_controller_${_ctrl})
-      endif()
-    endforeach()
+    add_dependencies(${_t} usvsim_controllers)
   endif()
 endforeach()
 # The example test drives the same cmake that configured this build.

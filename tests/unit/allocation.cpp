@@ -1,5 +1,5 @@
 // The study's control mixer, the exact constrained allocation and the delay compensator
-// (engine/include/usvsim/allocation.hpp).
+// (engine/sim/include/usvsim/allocation.hpp).
 #include "usvsim/allocation.hpp"
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // The centre of gravity C sits at r_cg_B from R. Rigid-body states and wrenches are about C.
 //
 // A vessel asset (assets/vessels/*.yaml, schema in assets/vessels/README.md) is read into a
-// VesselParams by usvsim::load_vessel (engine/include/usvsim/vessel_asset.hpp), which checks
+// VesselParams by usvsim::load_vessel (engine/config/include/usvsim/vessel_asset.hpp), which checks
 // every number; the force models (hull.hpp, thruster.hpp, maneuvering3dof.hpp) take it as given.
 #pragma once
 

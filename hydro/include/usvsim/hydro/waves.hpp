@@ -31,7 +31,7 @@ namespace usvsim::hydro {
 enum class SpectrumKind { None, PiersonMoskowitz, Jonswap };
 
 // Limits of a sea this model accepts, defined once here: validate() enforces them and the
-// scenario loader (engine/src/scenario.cpp) reads its keys against the same numbers.
+// scenario loader (engine/config/src/scenario.cpp) reads its keys against the same numbers.
 //   Hs <= 20 m whatever the input form (hs, a Douglas sea state, the Pierson–Moskowitz wind
 //   form): above the largest seas measured (about 19 m, WMO 2016's record buoy Hs of 19.0 m),
 //   and far outside what a small USV model means.

@@ -7,7 +7,7 @@
 //        net = hull (buoyancy, drag, resistance, C_A, damping; HullModel::compute)
 //            + thrusters (end-of-step thrust) + wind (WindModel, if any) + gravity m g
 //            + external (set_external_force_N) + HullModel::frame_terms,
-//      the list of force terms of engine/src/force_terms.hpp (one small type each),
+//      the list of force terms of engine/sim/src/force_terms.hpp (one small type each),
 //      scaled per body axis by HullModel::added_mass_scaled (the stable added-mass scheme of
 //      DESIGN.md §4.2: world gravity is ZERO so that gravity passes through the same scaling),
 //      applied as a central force and a torque;
@@ -153,7 +153,7 @@ class PhysicsWorld {
   [[nodiscard]] const hydro::HullModel& hull() const;
   [[nodiscard]] const hydro::HullDiagnostics& hull_diagnostics() const;  // of the last step
   [[nodiscard]] const hydro::Wrench& applied_wrench() const;  // last scaled wrench (CG, B)
-  // The force terms of the step (engine/src/force_terms.hpp), in the order of their sum, and each
+  // The force terms of the step (engine/sim/src/force_terms.hpp), in the order of their sum, and each
   // one's wrench of the last step (about the CG, in B, before the added-mass scaling).
   [[nodiscard]] static std::span<const std::string_view> force_term_names();
   [[nodiscard]] const hydro::Wrench& force_term(size_t i) const;
