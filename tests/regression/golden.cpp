@@ -82,6 +82,29 @@ nlohmann::json golden_or_regen(const nlohmann::ordered_json& now) {
   return nlohmann::json::parse(slurp(kGolden));
 }
 
+// The golden file covers exactly the cases run_all() runs: an empty file, a missing case or a
+// case nobody runs any more is a failure, not a pass over fewer comparisons.
+bool golden_covers(const nlohmann::json& golden, const nlohmann::ordered_json& now) {
+  if (!golden.is_object() || golden.empty()) {
+    ADD_FAILURE() << kGolden << " holds no cases; run tools/regen-golden";
+    return false;
+  }
+  bool ok = true;
+  for (const auto& [key, value] : now.items()) {
+    if (!golden.contains(key)) {
+      ADD_FAILURE() << kGolden << " lacks the case " << key << "; run tools/regen-golden";
+      ok = false;
+    }
+  }
+  for (const auto& [key, value] : golden.items()) {
+    if (!now.contains(key)) {
+      ADD_FAILURE() << kGolden << " holds the case " << key << ", which is no longer run";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 // The metrics, with a tolerance for another compiler or flags: a different order of the
 // floating-point operations (vectorisation, FMA contraction) changes a step's result by a
 // few units in the last place (1e-16 relative). The closed loop is stable, so such a
@@ -93,8 +116,8 @@ TEST(Golden, PaperCases120sMetrics) {
   const auto now = run_all();
   const auto golden = golden_or_regen(now);
   if (golden.is_null()) GTEST_SKIP() << "regenerated " << kGolden;
+  ASSERT_TRUE(golden_covers(golden, now));
   for (const auto& [key, g] : golden.items()) {
-    ASSERT_TRUE(now.contains(key)) << key;
     const auto& n = now[key];
     for (const char* m : {"rms_xte_m", "max_xte_m", "motor_Ah", "total_Ah", "path_time_s"}) {
       ASSERT_TRUE(g.contains(m)) << key << ": golden file lacks " << m << "; tools/regen-golden";
@@ -112,8 +135,9 @@ TEST(Golden, PaperCases120sTelemetryHashSameToolchain) {
   const auto now = run_all();
   const auto golden = golden_or_regen(now);
   if (golden.is_null()) GTEST_SKIP() << "regenerated " << kGolden;
+  ASSERT_TRUE(golden_covers(golden, now));
   for (const auto& [key, g] : golden.items()) {
-    ASSERT_TRUE(now.contains(key)) << key;
+    ASSERT_TRUE(g.contains("telemetry_fnv1a")) << key << ": golden file lacks its hash";
     EXPECT_EQ(now[key]["telemetry_fnv1a"].get<std::string>(),
               g["telemetry_fnv1a"].get<std::string>())
         << key << ": telemetry changed (regenerate deliberately with tools/regen-golden)";
