@@ -1,5 +1,5 @@
-"""The code blocks of python/README.md, and the Python example of the main README's "Python"
-section, run as written (from the repository root)."""
+"""The Python code blocks of python/README.md, docs/PYTHON.md and the main README (its tour's
+Python step), run as written (from the repository root)."""
 
 import re
 
@@ -13,14 +13,14 @@ def _blocks(text):
 
 
 BLOCKS = _blocks((REPO / "python/README.md").read_text())
-_main = (REPO / "README.md").read_text()
-_section = _main[_main.index("\n## Python\n"):]
-_section = _section[:_section.index("\n## ", 1)]
-BLOCKS += _blocks(_section)
+_main = _blocks((REPO / "README.md").read_text())
+_docs = _blocks((REPO / "docs/PYTHON.md").read_text())
+BLOCKS += _main + _docs
 
 
 def test_readme_has_examples():
     assert len(BLOCKS) >= 6
+    assert len(_main) >= 1, "the main README's tour drives a run from Python"
 
 
 @pytest.mark.parametrize("index", range(len(BLOCKS)))
