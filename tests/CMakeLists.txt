@@ -68,8 +68,8 @@ add_test(NAME tools.wave_forces_heading
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.wave_forces_heading PROPERTIES LABELS unit)
 
-# Its reflection row (docs/WAVES.md §9): downwave (positive along the waves) in short head
-# waves with the term, zero with --no-reflection; a yaw spring period that is not positive is
+# Its reflection row (docs/WAVES.md, reflected short waves): downwave (positive along the
+# waves) in short head waves with the term, zero with --no-reflection; a yaw spring period that is not positive is
 # refused with exit 2.
 add_test(NAME tools.wave_forces_reflection
   COMMAND sh -c "\"$1\" --regular 1.5 --ka 0.05 --seconds 60 --skip 20 --yaw-period 10 | grep -Eq '^  reflection +[0-9]+[.][0-9]*[1-9]' && \"$1\" --regular 1.5 --ka 0.05 --seconds 60 --skip 20 --no-reflection | grep -Eq '^  reflection +0[.]0000 +0[.]0000' && { \"$1\" --yaw-period 0 2>/dev/null; test $? -eq 2; }" _
@@ -108,7 +108,7 @@ if(TARGET _usvsim)
   endforeach()
 endif()
 
-# Size limits of our code (issue 12): no function over 80 lines, no file over 600, except the
+# Size limits of our code: no function over 80 lines, no file over 600, except the
 # commented entries of tools/size_allowlist.txt (each with its owner and reason); the scanner's
 # own self-test first.
 add_test(NAME tools.size_check

@@ -1,5 +1,5 @@
 // Wave-hull experiments shared by tests/integration/wave_theory.cpp and
-// tests/regression/wave_theory_long.cpp (issue 10): a vessel in PhysicsWorld without thrust in
+// tests/regression/wave_theory_long.cpp (docs/WAVES.md): a vessel in PhysicsWorld without thrust in
 // long-crested waves travelling north (+x_N), free, moored by a soft spring, or free with its
 // heading held, and the theory it is compared with, computed from the same discretised waves.
 #pragma once

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Size limits of our code (issue 12): no function over 80 lines, no source file over 600.
+"""Size limits of our code: no function over 80 lines, no source file over 600.
 
 Usage: tools/size_check.py [--list | --self-test] [ROOT]   (ROOT: the repository, default: this file's parent)
 

@@ -159,7 +159,7 @@ struct HullModel::StripSums {
 // moves with surge, sway and yaw but not with roll. A line through another point (O, 0.05 m
 // above the CG on the V2500) swings with the roll, in quadrature with the wave at roll
 // resonance, and the Morison force sampled on it has a mean <z_G phi da/dy>: upwave, a free
-// V2500 drifted upwave in sea state 2 (issue 10, docs/WAVES.md §7).
+// V2500 drifted upwave in sea state 2 (docs/studies/drift.md).
 inline void HullModel::sample_chunk(const StepContext& c, const WaterSurfaceView& water, double t,
                                     std::size_t base, std::size_t m, WaveSample* out) const {
   const double ox = c.p_NO.x() + c.line_dx;
@@ -234,7 +234,7 @@ inline void HullModel::velocity_at_section_depth(const StepContext& c, std::size
 // area (or the body axes of a pitching hull) would multiply two first-order oscillations into a
 // spurious mean force: with waves 1-4 hull lengths long the area distribution along the hull
 // oscillates in phase with the acceleration, a mean drift force 20-100x the short-wave theory
-// (issue 10).
+// (docs/WAVES.md).
 inline void HullModel::section_wave_inertia(const StepContext& c, std::size_t i,
                                             const Eigen::Vector3d& a_N, StripSums& sum) const {
   const double xi = sec_x_[i];
@@ -249,7 +249,7 @@ inline void HullModel::section_wave_inertia(const StepContext& c, std::size_t i,
   // V2500, it gave a roll moment A22 a BG against the body's own added-mass reaction at
   // the CG: in long beam waves, where a hull carried by the water must roll with the
   // surface (apparent gravity g - a), the roll was 0.80 (V2500) and 0.73 (Otter) of the
-  // wave slope (docs/WAVES.md "Roll and capsize").
+  // wave slope (docs/studies/capsize.md).
   const double dm = c.rho * sec_area_eq_[i] * sec_dx_[i];
   const Eigen::Vector3d f_fk(dm * a_H.x(), dm * a_H.y(), 0.0);
   const Eigen::Vector3d f_ca = dm * (c.cm_wave - Eigen::Vector3d(1.0, 1.0, 0.0)).cwiseProduct(a_H);
@@ -339,8 +339,8 @@ inline void HullModel::coriolis_terms(const StepContext& c, double fsub, const E
   // velocity (which needs the frequency-dependent radiation model, not built). Kept, the roll
   // part (A33 - A22) v_r w_r and the pitch part -(A33 - A11) u_r w_r (w_r = u_r sin(trim) at
   // speed) capsized the V2500 in open water surfing down a crest (roll driven to 76 deg by
-  // +296 N m of it, seed 9 of the paper's wave case) or pitch-poled it (-86 deg; docs/WAVES.md
-  // "Roll and capsize").
+  // +296 N m of it, seed 9 of the paper's wave case) or pitch-poled it (-86 deg;
+  // docs/studies/capsize.md).
   Eigen::Vector3d munk = v_r.cross(Av);
   munk.x() = 0.0;
   munk.y() = 0.0;
@@ -504,7 +504,7 @@ void HullModel::compute(const BodyState& s, const WaterSurfaceView& water, doubl
   // equilibrium volume is in the water, fading to 0 as the hull leaves it (a hull dropped from
   // the air falls at g). Held at 1 in waves rather than V / V_eq: that ratio oscillates at
   // first order, and its product with the first-order forces it scales is a spurious mean
-  // force (a few N on the V2500 in sea state 2; issue 10).
+  // force (a few N on the V2500 in sea state 2; docs/WAVES.md).
   const double fsub = volume_eq_ > 0.0 ? std::min(1.0, 2.0 * vol / volume_eq_) : 0.0;
   if (c.have_waves && vol > 0.0) v_r -= R.transpose() * (sum.wave_vel_N / vol);
   coriolis_terms(c, fsub, v_r, F, M);

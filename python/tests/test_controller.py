@@ -25,7 +25,7 @@ def test_python_pid_reproduces_the_plugin(calm_pid, pid_config):
     rq = py.result()
     assert rp["controller"] == "pid" and rq["controller"] == "python:PidController"
     assert rp["completed"] and rq["completed"]
-    # The bound is 1 %: the port does the plugin's arithmetic in the same order in IEEE
+    # The bound is 1 %: the port does the plugin's arithmetic in the same order in IEEE
     # doubles, and everything else (sensors, guidance, mixer, compensator, physics) is the same
     # code, so only a non-faithful port could differ by more.
     assert rq["rms_xte_m"] == pytest.approx(rp["rms_xte_m"], rel=0.01)

@@ -1,9 +1,9 @@
 # The tuning variants of docs/TUNING.md side by side on the two cases they were tuned on:
 # J = RMS XTE + 0.01 m/Ah x motor Ah (adrc, pid: the main suite's controllers), XTE only
-# (lambda = 0: *_xte), tuned with the delay compensator off (*_nodc), ADRC as tuned before
+# (lambda = 0: *_xte), tuned with the delay compensator off (*_nodc), ADRC as tuned without
 # the stern-saturation constraint (adrc_unconstrained), and ADRC re-tuned with the constraint
-# and the ESO measurement prefilter (adrc_prefilter*, session 5; adrc, adrc_xte and adrc_nodc
-# have no prefilter). Changes are against `pid`.
+# and the ESO measurement prefilter (adrc_prefilter*; adrc, adrc_xte and adrc_nodc have no
+# prefilter). Changes are against `pid`.
 #   build/bin/usvsim bench scenarios/paper/suite_tunings.yaml --out bench-tunings
 name: paper-tunings
 repetitions: 5

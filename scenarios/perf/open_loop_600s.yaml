@@ -1,4 +1,4 @@
-# Speed reference (issue 3): 600 s open loop in calm water at dt = 0.01 s, 32 hull sections.
+# Speed reference (docs/BENCHMARKS.md): 600 s open loop in calm water at dt = 0.01 s, 32 hull sections.
 # `build/bin/usvsim run scenarios/perf/open_loop_600s.yaml` prints the real-time factor.
 name: open-loop-600s
 seed: 1

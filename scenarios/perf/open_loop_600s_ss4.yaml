@@ -1,4 +1,4 @@
-# Speed reference (issue 4): the same 600 s open-loop run in sea state 4 (PM, 64 components).
+# Speed reference (docs/BENCHMARKS.md): the same 600 s open-loop run in sea state 4 (PM, 64 components).
 base: open_loop_600s.yaml
 name: open-loop-600s-ss4
 environment:

@@ -1,4 +1,4 @@
-// Checkpoints (issue 12, sim_state.hpp): the state of a run copied after 100 s and restored
+// Checkpoints (sim_state.hpp): the state of a run copied after 100 s and restored
 // into a second Simulation continues bit for bit: the same telemetry bytes and the same metrics
 // as the original run, in calm water, in current and in sea state 4, with each in-tree plugin.
 // A state is a value: restored twice it gives the same run twice. A state of another Model, or

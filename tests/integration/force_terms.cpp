@@ -1,5 +1,5 @@
 // The force-term list of the physics step (engine/sim/src/force_terms.hpp) and its telemetry group
-// `forces` (issue 12): one column per term and axis, named from the term list; in calm water at
+// `forces`: one column per term and axis, named from the term list; in calm water at
 // rest the terms balance as hydrostatics says, and `all` does not include the group (the paper
 // telemetry keeps its columns).
 #include <gtest/gtest.h>

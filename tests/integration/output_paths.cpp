@@ -21,7 +21,7 @@ using namespace usvsim_test;
 
 TEST(OutputPaths, BenchWithHostileNamesWritesOnlyInsideOut) {
   // dir/a/b/c/out is --out; case "../../../escape" would land in dir/a/b/escape, and the
-  // controller named by an absolute path in that path itself, before the fix.
+  // controller named by an absolute path in that path itself, were the names not reduced.
   const fs::path dir = tmp("hostile");
   const fs::path out = dir / "a/b/c/out";
   fs::create_directories(out.parent_path());
@@ -46,7 +46,7 @@ TEST(OutputPaths, BenchWithHostileNamesWritesOnlyInsideOut) {
   EXPECT_FALSE(fs::exists(dir / "abs"));
   EXPECT_FALSE(fs::exists(dir / "a/b/escape"));
   // A NUL in a name (a YAML escape) is refused with its position, before anything is written
-  // (it used to be sanitised; names must be valid UTF-8 text now).
+  // (it is not sanitised: names must be valid UTF-8 text).
   std::ofstream(dir / "nul.yaml") << "name: nul\nrepetitions: 1\ncases:\n"
                                   << "  - {name: \"nul\\0byte/..\", scenario: "
                                   << (kSrc / "scenarios/paper/calm.yaml").string()

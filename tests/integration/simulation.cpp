@@ -68,7 +68,7 @@ TEST(Simulation, OpenLoopTelemetryHeaderAndSummary) {
   EXPECT_GT(j["motor_Ah"].get<double>(), 0.0);
 }
 
-// One definition of the battery (issue 12): summary.json and the telemetry's charge columns
+// One definition of the battery: summary.json and the telemetry's charge columns
 // come from the same integral, and total - motor is exactly the hotel load over the run.
 TEST(Simulation, BatteryFiguresAgreeBetweenSummaryAndTelemetry) {
   const auto out = tmp("battery_defs");
@@ -107,7 +107,7 @@ TEST(Simulation, BatteryFiguresAgreeBetweenSummaryAndTelemetry) {
               1e-7);
 }
 
-// One definition of the hydrostatics (issue 12): compile() computes them once, when it loads
+// One definition of the hydrostatics: compile() computes them once, when it loads
 // the vessel asset; the run's hull model reuses the Model's, computing nothing again.
 TEST(Simulation, HydrostaticsComputedOncePerModel) {
   auto spec = usvsim::load_scenario(kSrc / "scenarios/manoeuvres/zigzag.yaml");
@@ -145,7 +145,7 @@ TEST(Simulation, SameSeedBitwiseIdenticalTelemetry) {
 }
 
 // Closed loop on the short calm route: both controllers finish it with RMS XTE below 1 m
-// (issue 5; a 2.5 m vessel on a path with 7.8 m corner radii at 1.4 m/s).
+// (a 2.5 m vessel on a path with 7.8 m corner radii at 1.4 m/s).
 class ClosedLoop : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ClosedLoop, CalmShortRouteCompletes) {

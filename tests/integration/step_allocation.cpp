@@ -1,5 +1,5 @@
-// Simulation::step as a whole allocates nothing on the heap once a run is under way (issue
-// 12): physics, waves, guidance, sensors, the plugin call, mixer, delay compensator, metrics,
+// Simulation::step as a whole allocates nothing on the heap once a run is under way:
+// physics, waves, guidance, sensors, the plugin call, mixer, delay compensator, metrics,
 // capsize monitor and telemetry rows. Counted through a replaced global operator new, which
 // the dlopen'ed controller plugins resolve to as well. Bullet's own btAlignedAlloc calls
 // malloc directly and is not counted here (its step allocates nothing either once the

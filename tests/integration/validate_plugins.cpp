@@ -72,7 +72,7 @@ TEST(ValidatePlugin, ShippedSuiteIsOk) {
       << slurp(dir / "suite.txt");
 }
 
-// The field-trial suite and the k_ff study (issue 14) validate with every controller file
+// The field-trial suite and the k_ff study (docs/ADRC_MODEL.md) validate with every controller file
 // and the adrc_model plugin loaded; a k_ff out of [0, 1] is an error at its key.
 TEST(ValidatePlugin, FieldSuiteAndKffStudyAreOk) {
   const fs::path dir = fs::path(USVSIM_TEST_TMP);

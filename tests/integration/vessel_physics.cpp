@@ -119,7 +119,7 @@ TEST_P(BothVessels, StaticDraftSettles) {
   run(w, 40.0);
   const ReferenceState r = w.reference();
   // The draft whose displaced volume is m / rho is the hydrostatic equilibrium; 2 mm is the
-  // issue's tolerance (the residual here is set by the damping decay, ~1e-6 m after 40 s).
+  // required tolerance (the residual here is set by the damping decay, ~1e-6 m after 40 s).
   EXPECT_NEAR(r.p_NR_N.z(), hs.z_ref, 2e-3);
   EXPECT_NEAR(r.rpy.y(), hs.pitch, 2e-3);
   EXPECT_NEAR(w.hull_diagnostics().volume * 1025.0 / v.mass, 1.0, 1e-3);
@@ -300,7 +300,7 @@ Verification verify(
   return out;
 }
 
-// Tolerance (the issue's, not widened): RMS position error <= 10 % of the distance travelled.
+// Tolerance (the required one, not widened): RMS position error <= 10 % of the distance travelled.
 // The 3-DOF model is a reduced model of the same hull, so the two differ by physics the 3-DOF
 // leaves out or approximates: heel, trim and sinkage change the wetted sections (the heel in a
 // turn at 2 m/s is a few degrees); the 3-DOF cross-flow uses a linear draft profile instead of

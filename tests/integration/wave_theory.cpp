@@ -1,4 +1,4 @@
-// The wave-hull model against theory, the short runs (issue 10): a free vessel in a current,
+// The wave-hull model against theory, the short runs (docs/WAVES.md): a free vessel in a current,
 // the mean drift force on a moored vessel in regular head waves, and the heave and pitch
 // transfer functions in long and in hull-length waves. The long irregular-sea runs (free drift
 // against the Stokes drift, beam-on survival) are in tests/regression/wave_theory_long.cpp.
@@ -50,8 +50,8 @@ TEST_P(BothVessels, MeanDriftForceInRegularHeadWavesIsSmallAtLowSteepness) {
   // bounded by the short-wave (full reflection) limit 1/2 and for waves longer than the hull
   // falls off steeply (Faltinsen 1990, "Sea loads on ships and offshore structures", §5.2, with
   // the finite-draft transmission of a hull drafting 0.1-0.2 of the wavelength); 0.05 is the
-  // issue's bound (the old model gave 0.2-0.5 at 1.5-1.8 s). The reflection term (reflection.hpp)
-  // gives 0.037 (V2500) and 0.042 (Otter) at 1.5 s.
+  // required bound (the initial model of CHANGELOG.md gave 0.2-0.5 at 1.5-1.8 s). The reflection
+  // term (reflection.hpp) gives 0.037 (V2500) and 0.042 (Otter) at 1.5 s.
   const hydro::VesselParams& v = vessel(GetParam());
   for (double T : {1.5, 1.8, 2.5, 3.0, 4.0, 6.0, 8.0}) {
     double a = 0.0;
@@ -72,9 +72,10 @@ TEST_P(BothVessels, MeanDriftForceInRegularBeamWavesIsNotUpwave) {
   // wave: never upwave, at most 1/2 in F / (rho g a^2 L). The model lacks the reflected wave, so
   // it must give a small force of either sign, not a systematic upwave one. The lower bound
   // -0.01 allows for the record: 200 s hold 3.3 periods of the soft mooring's 60 s surge mode;
-  // the upper bound is theory's (full reflection). Before the wave sample line went through the
-  // CG (it swung with the roll; hull.cpp, sample_chunk) the V2500 gave -0.048 at 1.2 s and
-  // -0.041 at 1.5 s; now -0.003 and -0.0001. The Otter (kB = 3 at 1.2 s): 0.078 to 0.005.
+  // the upper bound is theory's (full reflection). With the wave sample line through the
+  // reference point instead of the CG (it swings with the roll; hull.cpp, sample_chunk) the
+  // V2500 gives -0.048 at 1.2 s and -0.041 at 1.5 s; through the CG -0.003 and -0.0001. The Otter
+  // (kB = 3 at 1.2 s): 0.078 to 0.005.
   const hydro::VesselParams& v = vessel(GetParam());
   const double L = v.hydrostatics.waterline_length;
   for (double T : {1.2, 1.5, 2.0, 3.0}) {
@@ -97,7 +98,7 @@ TEST_P(BothVessels, MeanDriftForceInRegularBeamWavesIsNotUpwave) {
 // it from the short-wave asymptote with Fujii & Takahashi's draft factor (reflection.hpp), which
 // scales as a^2 like theory's (the coefficient at ka 0.12 is the one at 0.05). Measured
 // (wave_forces --regular T --ka 0.12): V2500 +0.036 (1.5 s), +0.0078 (1.8 s), against -0.0004
-// and -0.0011 without the term (zero within the record, docs/WAVES.md §7-9); Otter +0.039 and
+// and -0.0011 without the term (zero within the record, docs/WAVES.md); Otter +0.039 and
 // +0.020, of which the reflection term is +0.009 at 1.5 s (0.51 N): the rest (+0.030 without
 // the term) is the linear surge damping of Fossen's asset (X_u, on the velocity relative to the
 // Lagrangian mean flow the moored hull samples), a viscous drift force.
@@ -217,7 +218,7 @@ TEST_P(BothVessels, SwayFollowsTheOrbitalVelocityInLongBeamWaves) {
 }
 
 // Roll in calm water and in long beam waves against single-degree-of-freedom roll theory
-// (docs/WAVES.md "Roll and capsize"): M44 phi'' + (d44 + d44q |phi'|) phi' + C44 phi = M_wave,
+// (docs/studies/capsize.md): M44 phi'' + (d44 + d44q |phi'|) phi' + C44 phi = M_wave,
 // M44 = Ixx + A44, C44 = rho g V GM_T, all from the asset's hydrostatics.
 
 // Free roll decay from a small heel in calm water, no thrust: damped period and the damping
@@ -280,7 +281,7 @@ TEST_P(BothVessels, RollDecayMatchesSingleDegreeOfFreedomTheory) {
 // The same with the frequency-dependent roll radiation model (hull.hpp item 7, off in the
 // assets): its pole pair sits at omega_n and its damping there is d44, so the decay keeps the
 // period and, within the same bound, the damping of the single-DOF theory (measured: V2500
-// T_d 1.3719 s, zeta 0.1044; Otter 0.9317 s, 0.2232; docs/WAVES.md §6).
+// T_d 1.3719 s, zeta 0.1044; Otter 0.9317 s, 0.2232; docs/WAVES.md, "Radiation damping").
 TEST_P(BothVessels, RollDecayWithTheRadiationModelMatchesTheTheory) {
   hydro::VesselParams v = vessel(GetParam());
   v.hull_coefficients.roll_radiation = true;

@@ -1,13 +1,13 @@
 // The paper's sea-state-4 waves case in closed loop, both controllers, seeds 1-10: no capsize
-// (issue 10, docs/WAVES.md §5). Label regression: 20 full-route runs, about 25 s of CPU.
+// (docs/studies/capsize.md). Label regression: 20 full-route runs, about 25 s of CPU.
 //
-// Before the roll fixes of docs/WAVES.md §5 this case capsized in 2 of 50 runs (seeds 1-25)
-// and in 12 of 200 in the 100-repetition Monte Carlo (docs/MONTE_CARLO.md), some in open
-// water in the first minute; after them, 0 of 50. The check is statistical: at the old rate of
-// about 4-6 % a run, 20 runs show at least one capsize with a probability of 56-71 %. So it
-// catches a return of the old behaviour more often than not, and a systematic roll error
-// (every run on its side) always. The model before the fixes fails it: ADRC seed 9 capsizes in
-// open water at t = 44 s.
+// With the Morison added-mass part at the section centroids and the vertical-plane Kirchhoff
+// moments in (docs/studies/capsize.md) this case capsized in 2 of 50 runs (seeds 1-25) and in
+// 12 of 200 in the 100-repetition Monte Carlo, some in open water in the first minute; with the
+// hull model as it is, 0 of 50. The check is statistical: at a rate of about 4-6 % a run, 20 runs
+// show at least one capsize with a probability of 56-71 %. So it catches such a roll error more
+// often than not, and a systematic one (every run on its side) always. That variant of the
+// model fails it: ADRC seed 9 capsizes in open water at t = 44 s.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -129,7 +129,7 @@ namespace {
 // compensation and exact allocation the vessel crabs on the cross-current legs instead of
 // holding its bow on the path with the bow thruster (25 N against the ~39 N of cross-flow drag
 // of a beam-on 0.5 m/s current), so the bow thruster is at its limit for at most a quarter of the
-// route (issue 11's criterion; under the paper's pursuit law it was 85-100 % of the cross legs).
+// route (under the pursuit law with the exact mixer it is 85-100 % of the cross legs).
 TEST(PaperSanity, CurrentCaseCompletesAndCrabsWithoutBowSaturation) {
   usvsim_test::fixtures::use_build_plugins();
   for (const char* k : {"adrc", "pid"}) {
@@ -145,14 +145,14 @@ TEST(PaperSanity, CurrentCaseCompletesAndCrabsWithoutBowSaturation) {
   }
 }
 
-// The paper's two wave cases with the wave filter of docs/WAVES.md §2 (a notch at the sea's peak
-// frequency on the measured u, v: scenarios/studies/waves_diagnosis/paper_*_wf.yaml), seeds 1-5
-// as the paper suite's repetitions: every run of both controllers completes the route, and at
-// most one run of the 20 touches a quay, once. Measured since the reflection drift
-// (docs/WAVES.md §9): ADRC sea state 4 seed 5 touches once (before it, none did); without the
-// filter 3 of these 20 runs touch a quay (4, 3 and 9 contacts) and 2 of them capsize, which
-// is what this test tells apart. Issue 10's "all 40 runs complete, no vessel on a quay" holds
-// with the filter only as "all complete, one contact" (docs/WAVES.md §7, §9).
+// The paper's two wave cases with the wave filter of docs/studies/waves_diagnosis.md (a notch at
+// the sea's peak frequency on the measured u, v:
+// scenarios/studies/waves_diagnosis/paper_*_wf.yaml), seeds 1-5 as the paper suite's repetitions:
+// every run of both controllers completes the route, and at most one run of the 20 touches a quay,
+// once. Measured: ADRC sea state 4 seed 5 touches once (without the reflection drift of
+// docs/WAVES.md, none does); without the filter 3 of these 20 runs touch a quay (4, 3 and 9
+// contacts) and 2 of them capsize, which is what this test tells apart. "All 40 runs complete, no
+// vessel on a quay" holds with the filter only as "all complete, one contact".
 TEST(PaperSanity, WaveCasesWithTheWaveFilterAllComplete) {
   usvsim_test::fixtures::use_build_plugins();
   const fs::path dir = kSrc / "scenarios/studies/waves_diagnosis";

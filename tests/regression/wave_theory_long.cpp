@@ -1,4 +1,4 @@
-// The wave-hull model against theory, the long irregular-sea runs (issue 10): free drift in
+// The wave-hull model against theory, the long irregular-sea runs (docs/WAVES.md): free drift in
 // long-crested Pierson-Moskowitz seas against the Stokes drift of the same discretised sea, and
 // the V2500 beam-on in sea states 2-4 for 30 minutes. Label regression (not run under ASan):
 // about 25 000 simulated seconds, ~30 s of CPU in Release.
@@ -19,7 +19,7 @@ using namespace wave_experiments;
 // Free drift, head seas (the vessel starts bow into the waves), 15 min, statistics after the
 // first 100 s. Theory for a body small against the wavelength, one that follows the waves: it is
 // carried at the Stokes drift, here taken at the depth of its centre of buoyancy (0.065 m on
-// both vessels), from the same 64 components. The check is the issue's: the mean downwave drift
+// both vessels), from the same 64 components. The check: the mean downwave drift
 // of each sea state (over its three seeds) within +-35 % of the Stokes drift; each seed must
 // drift downwave. One 15-minute record of a free hull is not enough for +-35 % per seed: the
 // hull's heading wanders (it turns beam-on, or not), and the seeds of one sea state spread by
@@ -39,10 +39,11 @@ using namespace wave_experiments;
 //          1.35 (1.25) | SS5 0.94 1.53 1.30 (1.26)
 //          whole model: SS2 3.18 3.27 3.03 (3.16) | SS3 1.69 1.31 1.15 (1.38) | SS4 1.22 1.51
 //          1.03 (1.25) | SS5 1.33 1.53 1.30 (1.39)
-// Before the wave sample line went through the CG (issue 10, docs/WAVES.md §7; it swung with
-// the roll): V2500 SS2 -0.32 -0.37 -0.26 | SS3 0.58 0.61 0.54 | SS4 1.23 1.15 1.02 | SS5 1.84
-// 1.54 1.28, as measured by build/bin/wave_forces --free --hs HS --seed N --seconds 900 --skip
-// 100 (before issue 10: Otter 1.0-2.5, V2500 1.9-10 and negative in SS5).
+// With the wave sample line through the reference point instead of the CG (it swings with the
+// roll, docs/studies/drift.md): V2500 SS2 -0.32 -0.37 -0.26 | SS3 0.58 0.61 0.54 | SS4 1.23 1.15
+// 1.02 | SS5 1.84 1.54 1.28, as measured by build/bin/wave_forces --free --hs HS --seed N
+// --seconds 900 --skip 100 (the initial model of CHANGELOG.md: Otter 1.0-2.5, V2500 1.9-10 and
+// negative in SS5).
 constexpr std::array<double, 4> kSeaStates = {0.5, 1.25, 2.5, 4.0};  // Hs of SS2-SS5, m
 
 // The mean drift / Stokes ratio of each sea state over seeds 1-3 (each seed checked downwave).
@@ -147,7 +148,8 @@ TEST(WaveTheoryLong, V2500FreeSurvivesSeaStates2To4) {
   // turn it): 30 minutes in each of sea states 2, 3, 4, three seeds. It must never capsize and
   // never roll beyond the capsize monitor's 60 deg (hydro::CapsizeLimits). Measured (seeds
   // 1-3): roll std 9.1-9.5 deg, max |roll| 39-43 deg (SS2); 9.4-9.7, 42-44 (SS3); 6.7-7.0, 33
-  // (SS4). Before issue 10's roll work the free V2500 rolled 18-22 deg (std) in SS2 and capsized.
+  // (SS4). The initial model's free V2500 (CHANGELOG.md) rolled 18-22 deg (std) in SS2 and
+  // capsized.
   const hydro::VesselParams& v = vessel("v2500");
   for (double hs : {0.5, 1.25, 2.5}) {
     for (uint64_t seed : {1u, 2u, 3u}) {

@@ -115,7 +115,7 @@ TEST(RenderVideo, Mp4HasTheFramesSizeAndRate) {
 }
 
 // `render --duration D --fps f` writes N = round(D f) frames and a container that lasts N/f,
-// as ffprobe counts them (usvsim 0.1 wrote 151 frames, 5.033 s, for 5 s at 30 frames/s).
+// as ffprobe counts them (not, say, 151 frames and 5.033 s for 5 s at 30 frames/s).
 TEST(RenderVideo, ClipHasDurationTimesFpsFramesExactly) {
   if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe are not on PATH";
   const std::filesystem::path exe = std::filesystem::path(USVSIM_BINARY_DIR) / "bin" / "usvsim";

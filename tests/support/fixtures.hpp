@@ -1,4 +1,4 @@
-// Fixtures several test files share (issue 12): the shipped vessel assets, loaded once; the
+// Fixtures several test files share: the shipped vessel assets, loaded once; the
 // build's controller plugins on the search path; a paper scenario with a controller overlay.
 #pragma once
 

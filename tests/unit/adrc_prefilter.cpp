@@ -304,12 +304,12 @@ TEST(AdrcPrefilter, LagCompensationRemovesTheFiltersPhaseAtTheCrossover) {
   }
 }
 
-// With the prefilter off, the plugins' outputs are bit for bit those of the code before the
-// prefilter existed: hashes of every force and diagnostic over 2400 noisy closed-loop ticks,
-// recorded from commit 30fa833 with this same test harness (std::mt19937_64 and libstdc++'s
+// With the prefilter off, the plugins' outputs are bit for bit those of the plain ESO: hashes of
+// every force and diagnostic over 2400 noisy closed-loop ticks, recorded from the plugins
+// without the prefilter code with this same test harness (std::mt19937_64 and libstdc++'s
 // normal_distribution are deterministic on a given standard library). Explicit `prefilter:
 // false`, or its other keys set while it is off, change nothing; `prefilter: true` does.
-TEST(AdrcPrefilter, OffIsBitIdenticalToBefore) {
+TEST(AdrcPrefilter, OffIsBitIdenticalToThePlainEso) {
   const std::string adrc = std::string("{") + kAdrcGains + "}";
   const std::string model = std::string("{") + kAdrcModelGains + "}";
   const std::string model_kff =

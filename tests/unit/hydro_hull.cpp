@@ -193,7 +193,7 @@ BodyState at_pose(const HullModel& h, const Eigen::Vector3d& p_NR, const Eigen::
   return s;
 }
 
-// The hydrostatics given to HullModel are used as given (issue 12: the engine passes the
+// The hydrostatics given to HullModel are used as given (the engine passes the
 // loader's): none computed, a changed value shows in the model, and the loader's own result
 // gives the model of HullModel(p) to the bit.
 TEST(HullModel, UsesTheGivenHydrostatics) {

@@ -179,7 +179,7 @@ TEST(Thruster, PowerWithAdvanceSpeedMatchesMomentumTheory) {
       EXPECT_NEAR(2.0 * 1025.0 * A * (V + vi) * vi, T, 1e-9 * T);
     }
   }
-  // The example: 22 N at 1.4 m/s needs about twice the bollard power
+  // The example of docs/PHYSICS.md: 22 N at 1.4 m/s needs about twice the bollard power
   // (v_i = 0.4996 m/s: P = 22 (1.4 + 0.4996) / 0.35 = 119.4 W against 61.2 W static).
   const double P14 = b.power_for_thrust(0, 22.0, 1.4);
   EXPECT_NEAR(P14, 119.40, 0.01);

@@ -26,7 +26,7 @@ constexpr double kG = kStandardGravity;
 // ---- Douglas table and spectra ---------------------------------------------------------------
 
 TEST(Waves, SampledVarianceIsHsSquaredOver16Within1Percent) {
-  // The issue's requirement: sum a_i^2/2 = Hs^2/16 within 1 %, at the default 64 components.
+  // The requirement: sum a_i^2/2 = Hs^2/16 within 1 %, at the default 64 components.
   // With exact bin energies and 0.3 % of the energy left above w_hi, PM sits at -0.3 % and
   // JONSWAP (gamma 3.3, A_gamma +0.24 %) at -0.06 %, whatever the seed.
   for (int ss = 1; ss <= 5; ++ss) {
@@ -145,7 +145,7 @@ RecordStats measure_record(const WaveField& f, double x, double y) {
 }
 
 TEST(Waves, ThirtyMinuteRecordHasTargetHsAndPeakPeriod) {
-  // Issue: measured Hs (4 std) within 5 %, measured peak period within 10 %, sea states 1-5 and
+  // Required: measured Hs (4 std) within 5 %, measured peak period within 10 %, sea states 1-5 and
   // JONSWAP gamma = 3.3. The smoothing shifts the PM peak by about +3 % in frequency (the
   // spectrum is skewed to high frequencies); the jitter adds a few % scatter.
   std::vector<std::pair<std::string, WaveSpec>> cases;

@@ -1,4 +1,4 @@
-// Harbour map asset: the Derde Haven map and its routes meet the issue's requirements, the
+// Harbour map asset: the Derde Haven map and its routes meet the paper route's requirements, the
 // loader is strict, and the geometry helpers are right.
 #include "usvsim/map.hpp"
 
@@ -76,7 +76,7 @@ TEST(HarbourMap, DerdeHavenLoads) {
   EXPECT_GT(wl.front(), 0);
 }
 
-TEST(HarbourMap, PaperRouteMeetsTheIssue) {
+TEST(HarbourMap, PaperRouteMeetsItsRequirements) {
   const HarbourMap m = usvsim::load_map(kMap);
   const auto& route = m.routes.at("paper");
   const double R = usvsim::auto_turning_radius(1.4);

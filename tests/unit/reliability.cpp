@@ -1,6 +1,6 @@
-// Building blocks of the reliability checks (issue 13): the capsize monitor, CSV escaping of
-// names (telemetry headers, results.csv), the first point of a path that breaks the quay
-// clearance.
+// Building blocks of the reliability checks (docs/RELIABILITY.md): the capsize monitor, CSV
+// escaping of names (telemetry headers, results.csv), the first point of a path that breaks the
+// quay clearance.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -314,7 +314,7 @@ TEST_F(ScenarioLoader, SuiteLoadsAndRejectsDuplicates) {
 // Wave limits (hydro/waves.hpp, one definition for the loader and the wave model): Hs <= 20 m
 // whatever the input form, steepness Hs / lambda_p below 1/7, spreading and components.
 TEST_F(ScenarioLoader, WindSpeedGivingHsAboveTwentyMetres) {
-  // U19.5 = 40 m/s: Hs = 0.21 U^2 / g = 34 m (the case, accepted before).
+  // U19.5 = 40 m/s: Hs = 0.21 U^2 / g = 34 m, beyond the 20 m limit.
   expect_error(
       valid("environment:\n  waves:\n    spectrum: pierson-moskowitz\n    wind_speed: 40\n"), 10,
       "environment.waves.wind_speed", "above the limit 20 m");
@@ -328,7 +328,7 @@ TEST_F(ScenarioLoader, HsAboveTwentyMetres) {
                "environment.waves.hs", "[0, 20]");
 }
 TEST_F(ScenarioLoader, BreakingSteepness) {
-  // Hs 6 m at Tp 1 s: lambda_p = g / (2 pi) = 1.56 m, Hs / lambda_p = 3.8 (the case).
+  // Hs 6 m at Tp 1 s: lambda_p = g / (2 pi) = 1.56 m, Hs / lambda_p = 3.8.
   expect_error(valid("environment:\n  waves:\n    spectrum: jonswap\n    hs: 6\n    tp: 1\n"), 11,
                "environment.waves.tp", "breaking limit 1/7");
   // A sea state with a short Tp: the error is on tp too.

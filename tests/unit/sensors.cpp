@@ -63,7 +63,7 @@ TEST(WaveFilter, RejectsBadParameters) {
   EXPECT_THROW((void)Biquad::notch(0.8, 0.1, 0.0), std::invalid_argument);
 }
 
-TEST(SensorModel, WaveFilterOffLeavesTheMeasurementsAsBefore) {
+TEST(SensorModel, WaveFilterOffGivesTruthPlusWhiteNoise) {
   SensorSpec spec;  // default: filter off
   SensorModel a(spec, 42, 0.05);
   hydro::Rng rng(42);

@@ -1,4 +1,4 @@
-// Per-step cost of the vessel physics (issue 3's performance target: a 600 s open-loop run at
+// Per-step cost of the vessel physics (the performance target: a 600 s open-loop run at
 // dt = 0.01 s with >= 30 hull sections at >= 2000x real time on one core, i.e. a full step in
 // <= 5 us). Run: build/bin/bench_hull (configure with -DUSVSIM_BUILD_BENCH=ON).
 //   BM_HullCompute/<vessel>     HullModel::compute alone (calm water, moving and heeled)

@@ -217,8 +217,8 @@ BENCHMARK(BM_RenderAndEncode)
     ->UseRealTime()
     ->Iterations(1);
 
-// The same, always through the pixel buffer objects (the GPU path; on llvmpipe the one before
-// session 7 of issue 17), to compare.
+// The same, always through the pixel buffer objects (the GPU path; on llvmpipe the
+// alternative to reading into the encoder's queue), to compare.
 void BM_RenderAndEncodePbo(benchmark::State& state) { encode_frames(state, 0, true); }
 BENCHMARK(BM_RenderAndEncodePbo)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 

@@ -1,4 +1,4 @@
-// wave_forces: the instrumented mean-force breakdown of the wave–hull model (issue 10).
+// wave_forces: the instrumented mean-force breakdown of the wave–hull model (docs/WAVES.md).
 //
 // Runs one vessel in PhysicsWorld (no thrust) in long-crested waves (a Pierson–Moskowitz sea or
 // one regular wave) and prints, over the record after a start-up transient:

@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// 2: the battery as motor_Ah/total_Ah and motor_Wh/total_Wh (issue 12).
+// 2: the battery as motor_Ah/total_Ah and motor_Wh/total_Wh.
 constexpr const char* kFormat = "usvsim-bench-shard/2";
 
 // Doubles travel as C99 hex floats: exact, and NaN/inf survive (JSON numbers cannot hold them).

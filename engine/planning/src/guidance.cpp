@@ -1,5 +1,5 @@
 // Guidance laws (l1: Park, Deyst & How 2004/2007 with the PX4 period/damping rule; pursuit:
-// the previous release's bearing-to-the-L1-point law); the laws and their conventions are
+// the bearing-to-the-L1-point law); the laws and their conventions are
 // written out in guidance.hpp.
 #include "usvsim/guidance.hpp"
 

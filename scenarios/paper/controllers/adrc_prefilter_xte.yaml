@@ -2,7 +2,7 @@
 #   /usr/bin/python3 tools/tune.py adrc --prefilter --lambda-ah 0 --jobs 1 --out tune-out
 # (run 2026-12-16 as: /usr/bin/python3 tools/tune.py adrc --prefilter --lambda-ah 0 --usvsim /tmp/eso6/tb2/bin/usvsim --jobs 1 --out /tmp/eso6/tune2;
 #  /tmp/eso6/tb2 was a copy of build/bin/usvsim and build/lib of the build of commit 8b7b65c (later commits change comments and docs only), so that
-#  rebuilding during the search could not change it; session 5, docs/TUNING.md)
+#  rebuilding during the search could not change it; docs/TUNING.md)
 # cases scenarios/paper/calm.yaml, scenarios/paper/current.yaml; seeds [1, 2, 3]; lambda = 0 m/Ah; delay compensation on; 80 evaluations;
 # a run fails above 0.03 m/s speed shortfall or 0.1 of path time with a stern thruster at a limit (best: 0.055).
 # start J = 0.1813 (xte 0.1813 m, 2.933 motor Ah) -> best J = 0.1145 (xte 0.1145 m, 3.767 motor Ah), 2026-12-16.

@@ -1,4 +1,4 @@
-# One run of the capsize study (docs/WAVES.md "Roll and capsize"): set seed and --filter, e.g.
+# One run of the capsize study (docs/studies/capsize.md): set seed and --filter, e.g.
 #   USVSIM_ROLL_DIAG=1 build/bin/usvsim bench scenarios/studies/capsize/one.yaml \
 #       --filter waves/adrc --no-figures --out /tmp/cap9   (with roll_diag.patch applied)
 name: capsize

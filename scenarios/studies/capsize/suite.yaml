@@ -1,5 +1,5 @@
-# Capsize count of the paper's two sea-state-4 cases (issue 10, docs/WAVES.md "Roll and
-# capsize"): scenarios/paper/suite_mc.yaml reduced to the wave cases and 10 repetitions
+# Capsize count of the paper's two sea-state-4 cases (docs/studies/capsize.md):
+# scenarios/paper/suite_mc.yaml reduced to the wave cases and 10 repetitions
 # (seeds 1-10, the first 10 of the Monte Carlo).
 name: capsize
 repetitions: 10

@@ -1,4 +1,4 @@
-# The k_ff study (issue 14; the paper's future work: "scaling the feedforward term"): the
+# The k_ff study (docs/ADRC_MODEL.md; the paper's future work: "scaling the feedforward term"): the
 # tuned adrc_model on the paper's current case (0.5 m/s from the north), with the fraction
 # k_ff of its ESO's disturbance estimate that is fed forward set to 0, 0.25, 0.5, 0.75 and 1,
 # in all three channels (all_*) and in the heading and lateral loops only (hl_*, surge at 1).

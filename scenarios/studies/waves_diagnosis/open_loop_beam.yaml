@@ -1,6 +1,6 @@
 # Open loop in the beam sea: no controller, no guidance; both stern thrusters at a constant
 # 25 N (about 1.4 m/s in calm water), heading east at the start, SS4 from the north. Shows the
-# yaw and sway the waves alone cause (docs/WAVES.md, experiment 3).
+# yaw and sway the waves alone cause (docs/studies/waves_diagnosis.md, section 3).
 name: diag-open-loop-beam
 seed: 1
 vessel: ../../../assets/vessels/v2500.yaml

@@ -7,7 +7,7 @@
 //            Control and Dynamics 30(6), 2007): a lateral acceleration computed from the COURSE
 //            over ground (the velocity vector, not the heading), turned into a heading setpoint
 //            with explicit crab (drift-angle) handling.
-//   pursuit  The previous release's law, kept for comparison: the heading setpoint is the
+//   pursuit  A pursuit law, for comparison: the heading setpoint is the
 //            bearing to the L1 reference point (pure pursuit of the L1 point with the bow).
 //
 // Both give the three setpoints of the paper's controller (section "Controller Design"): a
@@ -35,10 +35,10 @@
 //            bit-identical with and without it). It acts when the route folds back inside the
 //            L1_eff circle: a vessel thrown far off a leg near a hairpin, where the first
 //            crossing is on a later leg that the tracker cannot follow the vessel to and a
-//            vessel steered there never comes back (docs/TUNING.md, "Why adrc_prefilter left
-//            the route"), and, more mildly, a vessel a few metres off before a corner sharper
-//            than 90 degrees, whose outgoing leg starts behind the incoming leg's end normal;
-//            with the rule the vessel returns to the route ahead of its progress,
+//            vessel steered there never comes back (docs/studies/guidance_in_waves.md), and, more
+//            mildly, a vessel a few metres off before a corner sharper than 90 degrees, whose
+//            outgoing leg starts behind the incoming leg's end normal; with the rule the vessel
+//            returns to the route ahead of its progress,
 //   eta    = angle from the course chi to the line of sight to P_ref (+ = P_ref to starboard),
 //   beta_m = wrap(chi - psi), the measured drift (crab) angle: the direction of the velocity
 //            over ground in the body frame, atan2(v_B, u_B); beta = a first-order low-pass of
@@ -70,7 +70,7 @@
 //   has to find the crab angle.
 //
 // pursuit:
-//   psi_ref = bearing to P_ref            (crab off: the previous release's behaviour; the bow
+//   psi_ref = bearing to P_ref            (crab off: plain pursuit; the bow
 //            points at P_ref, so the drift that a beam current causes is NOT removed by
 //            guidance and the lateral-offset controller (bow thruster) has to; with the
 //            kinematic vessel of the unit tests the steady offset is xte = -L1 Vc / U),

@@ -8,9 +8,9 @@
 // Hydrodynamics and Motion Control", 2nd ed., ch. 11, the notch filter
 //   n(s) = (s^2 + 2 zeta w_n s + w_n^2) / (s + w_n)^2,
 // gain zeta at w_n, 1 at low and high frequency), discretised by the bilinear transform with
-// frequency prewarping at w_n. Rationale (docs/WAVES.md): in sea state 4 the vessel's velocity
-// over ground swings +-0.5-1 m/s at the wave frequency with the orbital motion, which the
-// course-over-ground guidance and the surge loop would otherwise chase.
+// frequency prewarping at w_n. Rationale (docs/studies/waves_diagnosis.md): in sea state 4 the
+// vessel's velocity over ground swings +-0.5-1 m/s at the wave frequency with the orbital motion,
+// which the course-over-ground guidance and the surge loop would otherwise chase.
 #pragma once
 
 #include <cstdint>

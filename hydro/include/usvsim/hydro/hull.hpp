@@ -34,7 +34,7 @@
 //      as Fossen's Otter). The vertical-plane parts of the Kirchhoff moment (roll
 //      (A33 - A22) v w, pitch -(A33 - A11) u w, and -w x (A_w w)) are left out: they need a
 //      constant-A fluid kinetic energy, which a surface hull's frequency-dependent A33, A44,
-//      A55 do not have (hull.cpp; docs/WAVES.md "Roll and capsize").
+//      A55 do not have (hull.cpp; docs/studies/capsize.md).
 //   7. Damping where radiation damping is: heave -d33 z_dot (vertical, on the CG's vertical
 //      velocity in N relative to the water), pitch -d55 q, roll -d44 p, with d = 2 zeta
 //      sqrt(C (M + A)) from the hydrostatics (zeta from the asset), frequency-independent; or,
@@ -47,7 +47,7 @@
 //      The same model for heave and pitch with the strips' 2-D damping (d33_radiation,
 //      d55_radiation) was tried and is not used: its low-frequency added mass (Kramers-Kronig
 //      of a band-pass that large: 2850 kg on the V2500 against A33 = 431 kg) gave a slow creep
-//      mode after a drop (docs/WAVES.md §6).
+//      mode after a drop (docs/WAVES.md, "Radiation damping").
 //   8. Lift in sway proportional to the forward speed: the hull's slender-body trailing-edge
 //      lift (Newman 1977 §7.10; Jones 1946), Y = -|u_r| a22(x_TE) v_TE at the transom (or the
 //      bow, going astern), and lifting fins (skegs), Y = -1/2 rho A C_L_alpha |u_r| v_fin.
@@ -58,7 +58,7 @@
 // f = min(1, 2 V / V_eq) (added mass vanishes as the hull leaves the water, so a hull dropped
 // from the air falls at g, not at g m/(m + A33); held at 1 in waves, see hull.cpp).
 //
-// Waves (issue 10: terms that are products of two first-order oscillations have a mean, the
+// Waves (docs/WAVES.md: terms that are products of two first-order oscillations have a mean, the
 // wave drift; only the physical ones are kept):
 //  - the Froude–Krylov load clips each section by the plane of equal incident-wave pressure at
 //    its mean depth (the Smith effect), not by the surface (hull.cpp);
@@ -242,7 +242,7 @@ class HullModel {
   // horizontal, heave vertical), the moment in B: the linear-seakeeping form the engine uses.
   // The body-axis form rotates A33 (431 kg on the V2500) with the pitch and roll, and the
   // product of that first-order rotation with the first-order vertical force is a spurious
-  // mean surge force in waves (several N in sea state 4-5; issue 10). In calm water at small
+  // mean surge force in waves (several N in sea state 4-5; docs/WAVES.md). In calm water at small
   // heel and trim the two forms agree to the cosine of the angle.
   [[nodiscard]] Wrench added_mass_scaled(const Wrench& net_about_cg_B,
                                          const Eigen::Quaterniond& q_NB, double f) const;

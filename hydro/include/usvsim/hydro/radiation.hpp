@@ -1,4 +1,5 @@
-// Frequency-dependent radiation damping of the strip hull in the time domain (issue 10).
+// Frequency-dependent radiation damping of the strip hull in the time domain (docs/WAVES.md,
+// "Radiation damping").
 //
 // The linear radiation force of a floating body in the time domain is Cummins' (1962, "The
 // impulse response function and ship motions", Schiffstechnik 9) convolution

@@ -1,4 +1,4 @@
-// The mean wave drift force of short waves reflected by the hull (issue 10): the second-order
+// The mean wave drift force of short waves reflected by the hull (docs/WAVES.md): the second-order
 // force that strip theory lacks, because a strip model has no diffracted (reflected) wave.
 //
 // A wall-sided body in short regular waves of amplitude a, travelling along the horizontal unit

@@ -122,7 +122,7 @@ struct HullCoefficients {
   bool munk_moment = true;
   // Roll damping by the frequency-dependent radiation model (hull.hpp item 7) instead of the
   // frequency-independent -d44 p. Off by default: with it, more runs of the paper's wave cases
-  // capsize after a quay contact (docs/WAVES.md §6).
+  // capsize after a quay contact (docs/studies/capsize.md).
   bool roll_radiation = false;
   // Slender-body lift of the hull at its trailing edge (hull.hpp): the counterpart of the Munk
   // moment for a hull whose flow separates at the stern (a transom).
