@@ -1,7 +1,9 @@
 // Containment of faulty controller plugins (tests/plugins/faulty_plugin.c): each fault gives
 // a failed run whose reason names the plugin and the fault, a telemetry.csv of complete
-// lines, and a summary.json with completed: false; in `bench` the other runs complete and
-// the report is written. Drives the CLI, as a user would.
+// lines with every row up to within one control period of the fault (also when the plugin
+// restored the default SIGSEGV action, blocked SIGTERM or closed every descriptor), and a
+// summary.json with completed: false; in `bench` the other runs complete and the report is
+// written. Drives the CLI, as a user would.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -37,6 +39,20 @@ struct Fault {
   const char* reason;  // expected in the failure reason
 };
 
+// The plugins misbehave from the controller tick at t = 3 s (faulty_plugin.c); the scenario's
+// controller period is 0.05 s (scenarios/paper/base.yaml).
+constexpr double kFaultT = 3.0;
+constexpr double kControlPeriod = 0.05;
+
+// The time (first field) of the last row of a telemetry file; -1 when it has no rows.
+double last_row_time(const fs::path& csv) {
+  std::istringstream in(slurp(csv));
+  std::string line, last;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) last = line;
+  return last.empty() ? -1.0 : std::stod(last.substr(0, last.find(',')));
+}
+
 // The case in test output (without it GoogleTest prints the struct's bytes).
 void PrintTo(const Fault& f, std::ostream* os) { *os << f.plugin; }
 
@@ -59,9 +75,11 @@ TEST_P(FaultyPlugin, RunFailsWithReasonAndKeepsWellFormedTelemetry) {
   if (std::string(f.plugin) == "faulty_ctor") {
     EXPECT_FALSE(fs::exists(dir / "out/telemetry.csv"));  // it never got to the first row
   } else {
-    // Telemetry at 10 Hz from t = 0 up to the fault at t = 3 s: every row kept.
+    // Telemetry at 10 Hz from t = 0 up to the fault at t = 3 s: every row kept, the last one
+    // within a control period of the fault (half a millisecond of slack for the 9-digit text).
     const int rows = wellformed_rows(dir / "out/telemetry.csv");
     EXPECT_GE(rows, 30) << slurp(dir / "out/telemetry.csv").substr(0, 400);
+    EXPECT_GE(last_row_time(dir / "out/telemetry.csv"), kFaultT - kControlPeriod - 5e-4);
   }
 }
 
@@ -78,14 +96,20 @@ INSTANTIATE_TEST_SUITE_P(
         Fault{"faulty_err_overrun_big",
               "plugin faulty_err_overrun_big: SIGSEGV in step at t = 3.00 s (wrote past the end of "
               "its error buffer"},
-        Fault{"faulty_ctor", "plugin usvsim_controller_faulty_ctor.so: SIGSEGV in dlopen"}),
+        Fault{"faulty_ctor", "plugin usvsim_controller_faulty_ctor.so: SIGSEGV in dlopen"},
+        Fault{"faulty_segv_dfl", "plugin faulty_segv_dfl: SIGSEGV in step at t = 3.00 s"},
+        Fault{"faulty_term_blocked",
+              "timeout after 3 s at t = 3.00 s (in plugin faulty_term_blocked step), SIGTERM "
+              "blocked or ignored: killed by SIGKILL"},
+        Fault{"faulty_close_fds", "plugin faulty_close_fds closed the host's descriptors"}),
     [](const ::testing::TestParamInfo<Fault>& p) { return std::string(p.param.plugin); });
 
 TEST(FaultyPluginBench, OtherRunsCompleteAndTheReportIsWritten) {
   const fs::path dir = tmp("bench");
   const char* faults[] = {
-      "faulty_segv",     "faulty_abort",       "faulty_exit0",           "faulty_hang",
-      "faulty_nan_diag", "faulty_err_overrun", "faulty_err_overrun_big", "faulty_ctor"};
+      "faulty_segv",     "faulty_abort",        "faulty_exit0",           "faulty_hang",
+      "faulty_nan_diag", "faulty_err_overrun",  "faulty_err_overrun_big", "faulty_ctor",
+      "faulty_segv_dfl", "faulty_term_blocked", "faulty_close_fds"};
   std::ofstream suite(dir / "suite.yaml");
   suite << "name: faulty\nrepetitions: 1\nseed: 1\ncases:\n  - {name: calm, scenario: "
         << (kSrc / "scenarios/paper/calm.yaml").string()
@@ -118,14 +142,19 @@ TEST(FaultyPluginBench, OtherRunsCompleteAndTheReportIsWritten) {
       EXPECT_THAT(line, HasSubstr(",0,1,")) << line;  // failed
     }
   }
-  EXPECT_EQ(rows, 9);
+  EXPECT_EQ(rows, 12);
   EXPECT_THAT(results, HasSubstr("plugin faulty_segv: SIGSEGV in step at t = 3.00 s"));
   EXPECT_THAT(results, HasSubstr("timeout after 3 s"));
   EXPECT_THAT(results, HasSubstr("plugin faulty_exit0: called exit(0)"));
+  EXPECT_THAT(results, HasSubstr("plugin faulty_segv_dfl: SIGSEGV in step at t = 3.00 s"));
+  EXPECT_THAT(results, HasSubstr("plugin faulty_close_fds closed the host's descriptors"));
   EXPECT_THAT(slurp(dir / "out/report.md"), HasSubstr("## Failed runs"));
   for (const char* f : faults) {
     if (std::string(f) == "faulty_ctor") continue;
     EXPECT_GE(wellformed_rows(dir / "out/runs/calm" / f / "rep0/telemetry.csv"), 30) << f;
+    EXPECT_GE(last_row_time(dir / "out/runs/calm" / f / "rep0/telemetry.csv"),
+              kFaultT - kControlPeriod - 5e-4)
+        << f;
     const auto j = nlohmann::json::parse(slurp(dir / "out/runs/calm" / f / "rep0/summary.json"));
     EXPECT_FALSE(j["completed"].get<bool>()) << f;
   }

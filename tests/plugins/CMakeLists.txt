@@ -44,8 +44,11 @@ foreach(_kind abi10 realised)
   target_link_libraries(${_tgt} PRIVATE usvsim_controller_abi usvsim_sanitize m)
 endforeach()
 # Faulty plugins (faulty_plugin.c): from t = 3 s each one misbehaves as its name says.
-#   segv abort exit0 hang nan_diag err_overrun err_overrun_big; ctor crashes inside dlopen.
-foreach(_kind segv abort exit0 hang nan_diag err_overrun err_overrun_big ctor)
+#   segv abort exit0 hang nan_diag err_overrun err_overrun_big; ctor crashes inside dlopen;
+#   segv_dfl restores the default SIGSEGV action first, term_blocked hangs with SIGTERM
+#   blocked, close_fds closes every descriptor of the process and goes on controlling.
+foreach(_kind segv abort exit0 hang nan_diag err_overrun err_overrun_big ctor segv_dfl
+    term_blocked close_fds)
   set(_tgt usvsim_controller_faulty_${_kind})
   usvsim_test_plugin(${_tgt} faulty_plugin.c integration_faulty_plugins
     integration_durable_output integration_validate_plugins)

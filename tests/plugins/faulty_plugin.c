@@ -1,10 +1,15 @@
 /* One source, several controller plugins that fail the way real ones do: crash, abort,
- * exit, hang, return a NaN diagnostic, overrun their error buffer, crash while loading.
+ * exit, hang, return a NaN diagnostic, overrun their error buffer, crash while loading, and
+ * undo the host's containment: crash after restoring the default SIGSEGV action, hang with
+ * SIGTERM blocked, close every file descriptor of the process and carry on.
  * Each behaves as a plain surge/heading controller until t >= FAULT_T (so the run has
  * telemetry before the fault), then misbehaves. See tests/integration/faulty_plugins.cpp. */
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "plugin_stubs.h"
 #include "usvsim/controller_abi.h"
@@ -47,6 +52,29 @@ static int faulty_step(void* self, const usvsim_controller_input* in, usvsim_con
   exit(0);
 #elif defined(FAULT_HANG)
   for (volatile unsigned long i = 0;; ++i) {
+  }
+#elif defined(FAULT_SEGV_DFL)
+  signal(SIGSEGV, SIG_DFL);
+  *g_null = 1;
+#elif defined(FAULT_TERM_BLOCKED)
+  {
+    sigset_t term;
+    sigemptyset(&term);
+    sigaddset(&term, SIGTERM);
+    sigprocmask(SIG_BLOCK, &term, NULL);
+  }
+  for (volatile unsigned long i = 0;; ++i) {
+  }
+#elif defined(FAULT_CLOSE_FDS)
+  {
+    static int closed = 0;
+    if (!closed) {
+      struct rlimit lim;
+      const int n =
+          getrlimit(RLIMIT_NOFILE, &lim) == 0 && lim.rlim_cur < 65536 ? (int)lim.rlim_cur : 65536;
+      for (int fd = 0; fd < n; ++fd) close(fd);
+      closed = 1;
+    }
   }
 #elif defined(FAULT_NAN_DIAG)
   out->diag[0].value = NAN;

@@ -1,9 +1,19 @@
 // The telemetry CSV writer (usvsim/telemetry.hpp): the header, the 9-significant-digit rows, a
-// file that always ends on a line boundary, the signal-safe flush, checked I/O, and rows that
-// do not allocate.
+// file that always ends on a line boundary, the shared spool a supervisor recovers rows from,
+// checked I/O, rows that do not allocate, and write_file_checked's replace-by-rename.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
+#include <cstring>
+#include <memory>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -127,18 +137,78 @@ TEST(TelemetryWriter, TheFileAlwaysEndsOnALineBoundary) {
   EXPECT_EQ(usvsim_test::wellformed_rows(f), 20000);
 }
 
-TEST(TelemetryWriter, FlushFromASignalHandlerWritesTheBufferedRows) {
+// A writer in a child process with the shared spool: whatever kills the child (here SIGKILL,
+// which no handler sees), its rows are in the spool and the parent puts them into the file.
+TEST(TelemetrySpool, TheSupervisorWritesTheRowsOfAKilledWriter) {
   const fs::path f = here("t.csv");
-  TelemetryWriter w;
-  w.open(f, {"a", "b"});
-  const double row[] = {1.0, 2.0};
-  for (int i = 0; i < 3; ++i) w.row(row);
-  EXPECT_EQ(lines_of(slurp(f)).size(), 1U);  // the rows are still buffered
-  TelemetryWriter::flush_all_from_signal();
-  EXPECT_EQ(lines_of(slurp(f)).size(), 4U);
-  w.row(row);  // the writer goes on after a signal flush, without repeating rows
-  w.close();
-  EXPECT_EQ(usvsim_test::wellformed_rows(f), 4);
+  void* mem = mmap(nullptr, sizeof(usvsim::TelemetrySpool), PROT_READ | PROT_WRITE,
+                   MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(mem, MAP_FAILED);
+  auto* spool = static_cast<usvsim::TelemetrySpool*>(mem);
+  std::memset(mem, 0, sizeof(usvsim::TelemetrySpool));
+  // 3000 rows of 26 bytes: the spool flushes once (64 KiB) and holds the rest.
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    usvsim::set_telemetry_spool(spool);
+    TelemetryWriter w;
+    w.open(f, {"i", "x"});
+    for (int i = 0; i < 3000; ++i) {
+      const double row[] = {static_cast<double>(i), 0.125};
+      w.row(row);
+    }
+    kill(getpid(), SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const auto before = lines_of(slurp(f)).size();
+  EXPECT_LT(before, 3001U);  // some rows were only in the spool
+  EXPECT_TRUE(usvsim::recover_telemetry(*spool, f));
+  EXPECT_EQ(usvsim_test::wellformed_rows(f), 3000);
+  const auto lines = lines_of(slurp(f));
+  EXPECT_EQ(lines.back(), "2999,0.125");
+  EXPECT_FALSE(usvsim::recover_telemetry(*spool, f));  // recovered once: the spool is free
+  munmap(mem, sizeof(usvsim::TelemetrySpool));
+}
+
+// A writer whose descriptor was closed under it (as by a plugin): the flush fails naming the
+// reason and keeps the rows in the spool; it does not write into whatever file took the number.
+TEST(TelemetrySpool, AClosedDescriptorKeepsTheRowsForTheSupervisor) {
+  const fs::path f = here("t.csv");
+  const fs::path other = here("other.txt");
+  auto spool = std::make_unique<usvsim::TelemetrySpool>();
+  usvsim::set_telemetry_spool(spool.get());
+  {
+    TelemetryWriter w;
+    w.open(f, {"a", "b"});
+    const double row[] = {1.0, 2.0};
+    for (int i = 0; i < 5; ++i) w.row(row);
+    // Close the writer's descriptor and open another file, which gets the same number.
+    int closed = -1;
+    for (const auto& e : fs::directory_iterator("/proc/self/fd")) {
+      std::error_code ec;
+      if (fs::read_symlink(e.path(), ec) == fs::absolute(f))
+        closed = std::stoi(e.path().filename());
+    }
+    ASSERT_GE(closed, 0);
+    ::close(closed);
+    const int fd = ::open(other.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_EQ(fd, closed);
+    try {
+      w.close();
+      ADD_FAILURE() << "close succeeded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("closed the host's descriptors"));
+      EXPECT_THAT(e.what(), HasSubstr(f.string()));
+    }
+    ::close(fd);
+  }
+  usvsim::set_telemetry_spool(nullptr);
+  EXPECT_EQ(slurp(other), "");
+  EXPECT_EQ(spool->lost_descriptor, 1);
+  EXPECT_TRUE(usvsim::recover_telemetry(*spool, f));
+  EXPECT_EQ(usvsim_test::wellformed_rows(f), 5);
 }
 
 TEST(TelemetryWriter, RowsDoNotAllocate) {
@@ -188,6 +258,60 @@ TEST(WriteFileChecked, WritesAndTruncates) {
   usvsim::write_file_checked(f, "a long first text");
   usvsim::write_file_checked(f, "short");
   EXPECT_EQ(slurp(f), "short");
+}
+
+// The files in `dir` (names only).
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// A write that fails part-way (a full disk; here the file size limit, RLIMIT_FSIZE, which fails
+// the write with EFBIG the same way at the same place) leaves the previous file whole, or no
+// file, and no temporary file. In a child process, so that the limit stays there.
+TEST(WriteFileChecked, AFailedWriteNeverLeavesATruncatedFile) {
+  const fs::path dir = here("");
+  const fs::path old_file = dir / "summary.json";
+  const fs::path new_file = dir / "verify.json";
+  usvsim::write_file_checked(old_file, "{\"previous\": true}\n");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit lim{4096, 4096};
+    if (setrlimit(RLIMIT_FSIZE, &lim) != 0) _exit(10);
+    const std::string big(100000, 'x');
+    int failures = 0;
+    for (const fs::path& f : {old_file, new_file}) {
+      try {
+        usvsim::write_file_checked(f, big);
+      } catch (const std::runtime_error& e) {
+        if (std::string(e.what()).find("cannot write " + f.string()) != std::string::npos) {
+          ++failures;
+        }
+      }
+    }
+    _exit(failures == 2 ? 0 : 11);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit failed, 11: a write did not fail";
+  EXPECT_EQ(slurp(old_file), "{\"previous\": true}\n");
+  EXPECT_FALSE(fs::exists(new_file));
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"summary.json"});
+}
+
+TEST(WriteFileChecked, ALinkIsFollowedAndKept) {
+  const fs::path dir = here("");
+  usvsim::write_file_checked(dir / "target.json", "old");
+  fs::create_symlink(dir / "target.json", dir / "link.json");
+  usvsim::write_file_checked(dir / "link.json", "new");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+  EXPECT_EQ(slurp(dir / "target.json"), "new");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"link.json", "target.json"}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,41 +25,38 @@ namespace usvsim {
 
 namespace {
 
-// Shared between the parent and one child (MAP_SHARED, one per run).
+// Shared between the parent and one child (MAP_SHARED, one per worker).
 struct ChildSlot {
   PluginCallMarker marker;
   volatile double t;
   volatile uintptr_t fault_addr;
   volatile sig_atomic_t faulted;
+  volatile sig_atomic_t lost_descriptor;  // the child found its result pipe closed or reused
+  TelemetrySpool spool;                   // the run's telemetry rows not yet in the file
 };
 
 volatile sig_atomic_t g_interrupt = 0;
 bool g_was_interrupted = false;
 ChildSlot* g_child_slot = nullptr;  // in a child: its slot
 constexpr int kChildTimeoutExit = 124;
+constexpr int kChildLostPipeExit = 3;
 
 void on_interrupt(int) { g_interrupt = 1; }
 
-// Child: a fatal signal. Records the fault address, writes the buffered telemetry rows,
-// then dies of the same signal (default action), so the parent sees the real cause.
+// Child: a fatal signal. Records the fault address, then dies of the same signal (default
+// action), so the parent sees the real cause. The telemetry rows need nothing here: they are
+// in the shared spool, which the parent writes out whatever ends the child.
 void on_fatal(int sig, siginfo_t* info, void*) {
   if (g_child_slot != nullptr && info != nullptr) {
     g_child_slot->fault_addr = reinterpret_cast<uintptr_t>(info->si_addr);
     g_child_slot->faulted = 1;
   }
-  TelemetryWriter::flush_all_from_signal();
   std::signal(sig, SIG_DFL);
   std::raise(sig);  // blocked until the handler returns; a hardware fault simply re-faults
 }
 
-// Child: the watchdog's SIGTERM. Keep the rows, then stop.
-void on_child_term(int) {
-  TelemetryWriter::flush_all_from_signal();
-  _exit(kChildTimeoutExit);
-}
-
-// Child: a plugin called exit().
-void on_child_exit() { TelemetryWriter::flush_all_from_signal(); }
+// Child: the watchdog's SIGTERM.
+void on_child_term(int) { _exit(kChildTimeoutExit); }
 
 char g_altstack[1 << 16];
 
@@ -82,8 +80,8 @@ void child_setup(ChildSlot* slot) {
   sigaction(SIGTERM, &st, nullptr);
   signal(SIGINT, SIG_IGN);
   signal(SIGPIPE, SIG_DFL);
-  std::atexit(on_child_exit);
   set_plugin_call_marker(&slot->marker);
+  set_telemetry_spool(&slot->spool);
 }
 
 bool write_fully(int fd, const char* p, size_t n) {
@@ -119,10 +117,20 @@ std::string plugin_call(const ChildSlot& slot) {
   return cstr(slot.marker.call, sizeof(slot.marker.call));
 }
 
+// "plugin NAME " of the last plugin the child called into, else "the run ".
+std::string last_plugin(const ChildSlot& slot) {
+  const std::string name = cstr(slot.marker.plugin, sizeof(slot.marker.plugin));
+  return name.empty() ? "the run " : "plugin " + name + " ";
+}
+
 // Why a child that gave no result ended.
 std::string death_reason(const ChildSlot& slot, int status) {
   std::string why;
-  if (WIFSIGNALED(status)) {
+  if (slot.lost_descriptor || slot.spool.lost_descriptor) {
+    // Its result pipe or telemetry file descriptor was closed under it: only a plugin runs
+    // code in the child that the host does not.
+    why = last_plugin(slot) + "closed the host's descriptors (found " + at_time(slot) + ")";
+  } else if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     if (slot.marker.active) {
       why = in_plugin(slot) + signal_name(sig) + " in " + plugin_call(slot) + " " + at_time(slot);
@@ -150,14 +158,34 @@ std::string death_reason(const ChildSlot& slot, int status) {
   return why;
 }
 
-void finalise(const IsolatedRun& run, const RunResult& r) {
+// After a run (whatever its end): the telemetry rows left in the worker's spool go into the
+// run's telemetry.csv, which is then cut back to complete lines.
+void keep_telemetry(const IsolatedRun& run, ChildSlot& slot) {
+  if (run.out_dir.empty() || !run.telemetry) {
+    slot.spool.in_use = 0;
+    return;
+  }
+  const std::filesystem::path file = run.out_dir / "telemetry.csv";
+  if (recover_telemetry(slot.spool, file)) return;
+  truncate_to_last_line(file);
+}
+
+// After an abnormal end: the telemetry, and a summary.json that says why.
+void finalise(const IsolatedRun& run, ChildSlot& slot, const RunResult& r) {
+  keep_telemetry(run, slot);
   if (run.out_dir.empty()) return;
-  if (run.telemetry) truncate_to_last_line(run.out_dir / "telemetry.csv");
   try {
     std::filesystem::create_directories(run.out_dir);
     write_summary_json(r, run.out_dir / "summary.json");
   } catch (const std::exception&) {
   }
+}
+
+// Child: whether `fd` still is the pipe it was (same inode); a plugin may have closed it, or
+// closed it and opened something else on the same number.
+bool same_pipe(int fd, ino_t ino) {
+  struct stat st {};
+  return ::fstat(fd, &st) == 0 && S_ISFIFO(st.st_mode) && st.st_ino == ino;
 }
 
 }  // namespace
@@ -210,6 +238,8 @@ struct Worker {
 // (index, length, payload) to `out`; exits when `in` is closed.
 [[noreturn]] void worker_main(const std::vector<IsolatedRun>& runs, ChildSlot& slot, int in,
                               int out) {
+  struct stat st {};
+  const ino_t out_ino = ::fstat(out, &st) == 0 ? st.st_ino : 0;
   for (;;) {
     uint64_t i = 0;
     size_t got = 0;
@@ -237,7 +267,11 @@ struct Worker {
     result_wire::put_u64(msg, i);
     result_wire::put_u64(msg, payload.size());
     msg += payload;
-    if (!write_fully(out, msg.data(), msg.size())) _exit(3);
+    if (!same_pipe(out, out_ino)) {
+      slot.lost_descriptor = 1;
+      _exit(kChildLostPipeExit);
+    }
+    if (!write_fully(out, msg.data(), msg.size())) _exit(kChildLostPipeExit);
   }
 }
 
@@ -270,7 +304,7 @@ class WorkerPool {
         }
       }
       wait_for_event();
-      for (auto& wk : workers_) read_results(wk);
+      for (size_t w = 0; w < workers_.size(); ++w) read_results(w);
       check_deadlines();
       reap_exited();
     }
@@ -368,7 +402,8 @@ class WorkerPool {
   }
 
   // Reads what the worker has written and takes its complete messages: index, length, payload.
-  void read_results(Worker& wk) {
+  void read_results(size_t w) {
+    Worker& wk = workers_[w];
     if (wk.pid < 0 || wk.from < 0) return;
     char buf[4096];
     for (;;) {
@@ -395,25 +430,27 @@ class WorkerPool {
       RunResult r;
       try {
         r = result_wire::decode(payload);
+        // Rows a failed close left behind (the run's result then says why).
+        keep_telemetry(runs_[i], slots_[w]);
       } catch (const std::exception&) {
         r = RunResult{};
         r.failed = true;
         r.failure_reason = "garbled result from the run process";
-        finalise(runs_[i], r);
+        finalise(runs_[i], slots_[w], r);
       }
       done(i, std::move(r));
     }
   }
 
-  // A run past its deadline: SIGTERM (the child keeps its telemetry rows, then exits), and
-  // SIGKILL a second later.
+  // A run past its deadline: SIGTERM (the child exits), and SIGKILL a second later for a child
+  // whose plugin blocks or ignores SIGTERM; its telemetry rows are in the spool either way.
   void check_deadlines() {
     const auto now = Clock::now();
     for (auto& wk : workers_) {
       if (!wk.busy || wk.pid < 0) continue;
       if (!wk.timed_out && now >= wk.deadline) {
         wk.timed_out = true;
-        kill(wk.pid, SIGTERM);  // the child keeps its telemetry rows, then exits
+        kill(wk.pid, SIGTERM);
         wk.kill_at = now + std::chrono::seconds(1);
       } else if (wk.timed_out && !wk.killed && now >= wk.kill_at) {
         kill(wk.pid, SIGKILL);
@@ -457,10 +494,14 @@ class WorkerPool {
         r.failure_reason += " (in plugin " + cstr(slot.marker.plugin, sizeof(slot.marker.plugin)) +
                             " " + plugin_call(slot) + ")";
       }
+      if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL && wk.killed) {
+        r.failure_reason += ", SIGTERM blocked or ignored: killed by SIGKILL";
+      }
     } else {
       r.failure_reason = death_reason(slot, status);
     }
-    finalise(runs_[i], r);
+    finalise(runs_[i], slots_[w], r);
+    results_[i].died = !results_[i].interrupted;
     if (results_[i].interrupted) {
       results_[i].result = r;
     } else {

@@ -1,6 +1,7 @@
 #include "usvsim/telemetry.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -11,48 +12,121 @@
 
 namespace usvsim {
 
+namespace fs = std::filesystem;
+
 namespace {
 
-// Open writers, for flush_all_from_signal(). A fixed table of lock-free atomics: readable
-// from a signal handler. More writers than slots are simply not flushed from a signal.
-constexpr int kSlots = 64;
-std::atomic<TelemetryWriter*> g_writers[kSlots];
-
-constexpr size_t kBufferSize = size_t{1} << 16;
+// The process's shared spool (set_telemetry_spool); taken by one writer at a time.
+std::atomic<TelemetrySpool*> g_spool{nullptr};
 
 std::string errno_text(int e) {
   return std::string(std::strerror(e)) + " (errno " + std::to_string(e) + ")";
 }
 
-}  // namespace
-
-void write_file_checked(const std::filesystem::path& file, const std::string& text) {
-  if (file.empty()) throw std::runtime_error("cannot write a file with an empty name");
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(errno));
+// Writes all of `text` to fd; errno of the failure, or 0.
+int write_fd(int fd, const std::string& text) {
   const char* p = text.data();
   size_t n = text.size();
   while (n > 0) {
     const ssize_t w = ::write(fd, p, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w < 0) {
-      const int e = errno;
-      ::close(fd);
-      throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(e));
-    }
+    if (w < 0) return errno;
     p += w;
     n -= static_cast<size_t>(w);
+  }
+  return 0;
+}
+
+// Writes `text` into `file` as it is (a device, a FIFO): open with O_TRUNC, write, close.
+void write_in_place(const fs::path& file, const std::string& text) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(errno));
+  if (const int e = write_fd(fd, text); e != 0) {
+    ::close(fd);
+    throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(e));
   }
   if (::close(fd) != 0) {
     throw std::runtime_error("cannot close " + file.string() + ": " + errno_text(errno));
   }
 }
 
+// Where write_file_checked puts `file`: a symbolic link's final target, else `file` itself.
+fs::path destination_of(const fs::path& file) {
+  struct stat st {};
+  if (::lstat(file.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return file;
+  std::error_code ec;
+  fs::path target = fs::weakly_canonical(file, ec);
+  return ec ? file : target;
+}
+
+}  // namespace
+
+void write_file_checked(const fs::path& file, const std::string& text) {
+  if (file.empty()) throw std::runtime_error("cannot write a file with an empty name");
+  const fs::path target = destination_of(file);
+  struct stat st {};
+  const bool exists = ::stat(target.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) return write_in_place(file, text);
+  // A temporary file beside the target, renamed over it once complete.
+  static std::atomic<unsigned> serial{0};
+  const fs::path tmp = target.parent_path() /
+                       ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) +
+                        "." + std::to_string(serial.fetch_add(1)));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(errno));
+  auto fail = [&](const char* what, int e) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(std::string(what) + file.string() + ": " + errno_text(e));
+  };
+  if (exists) (void)::fchmod(fd, st.st_mode & 07777);  // the mode the file had
+  if (const int e = write_fd(fd, text); e != 0) {
+    ::close(fd);
+    fail("cannot write ", e);
+  }
+  if (::close(fd) != 0) fail("cannot close ", errno);
+  if (::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot write ", errno);
+}
+
+void set_telemetry_spool(TelemetrySpool* spool) { g_spool.store(spool); }
+
+bool recover_telemetry(TelemetrySpool& spool, const fs::path& file) noexcept {
+  if (spool.in_use == 0) return false;
+  const uint64_t base = spool.base, end = spool.end;
+  spool.in_use = 0;
+  if (base > end || end - base > TelemetrySpool::kCapacity) return false;  // overwritten
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    const char* p = spool.data;
+    size_t n = static_cast<size_t>(end - base);
+    auto off = static_cast<off_t>(base);
+    while (n > 0) {
+      const ssize_t w = ::pwrite(fd, p, n, off);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) break;
+      p += w;
+      n -= static_cast<size_t>(w);
+      off += w;
+    }
+    // Past `end` there can only be a row a dying writer was part-way through.
+    if (n == 0 && ::ftruncate(fd, static_cast<off_t>(end)) != 0) {
+      // the rows are in; a partial last line is cut by the caller's fallback, if at all
+    }
+  }
+  ::close(fd);
+  return true;
+}
+
 TelemetryWriter::~TelemetryWriter() { close_quietly(); }
 
 void TelemetryWriter::write_all(const char* data, size_t n) {
+  // A regular file is written at the spool's offsets (pwrite): a retried flush or a flush after
+  // someone moved the file position writes each row once, where it belongs.
+  const bool positioned = spool_ != nullptr;
+  auto off = positioned ? static_cast<off_t>(spool_->base) : off_t{0};
   while (n > 0) {
-    const ssize_t w = ::write(fd_, data, n);
+    const ssize_t w = regular_ ? ::pwrite(fd_, data, n, off) : ::write(fd_, data, n);
     if (w < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error("cannot write telemetry file " + file_.string() + ": " +
@@ -60,7 +134,19 @@ void TelemetryWriter::write_all(const char* data, size_t n) {
     }
     data += w;
     n -= static_cast<size_t>(w);
+    off += w;
   }
+}
+
+void TelemetryWriter::check_descriptor() {
+  struct stat st {};
+  if (::fstat(fd_, &st) == 0 && st.st_dev == dev_ && st.st_ino == ino_) return;
+  if (spool_ != nullptr) spool_->lost_descriptor = 1;
+  lost_ = true;
+  throw std::runtime_error("cannot write telemetry file " + file_.string() + ": descriptor " +
+                           std::to_string(fd_) +
+                           " was closed or reused by other code in this process (a plugin "
+                           "closed the host's descriptors)");
 }
 
 std::string csv_field(const std::string& v) {
@@ -73,33 +159,51 @@ std::string csv_field(const std::string& v) {
   return q + '"';
 }
 
-void TelemetryWriter::open(const std::filesystem::path& file,
-                           const std::vector<std::string>& columns) {
+void TelemetryWriter::open(const fs::path& file, const std::vector<std::string>& columns) {
   close();
   file_ = file;
+  lost_ = false;
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     throw std::runtime_error("cannot write telemetry file " + file.string() + ": " +
                              errno_text(errno));
   }
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) {
+    const int e = errno;
+    close_quietly();
+    throw std::runtime_error("cannot write telemetry file " + file.string() + ": " + errno_text(e));
+  }
+  dev_ = st.st_dev;
+  ino_ = st.st_ino;
+  regular_ = S_ISREG(st.st_mode);
   n_ = columns.size();
-  buffer_.resize(kBufferSize);
   // A value takes at most 24 characters in %.9g ("-1.23456789e-308") plus a separator.
   line_.resize(n_ * 32 + 1);
-  used_ = 0;
   std::string header;
   for (size_t i = 0; i < n_; ++i) {
     header += csv_field(columns[i]);
     header += i + 1 < n_ ? ',' : '\n';
   }
-  write_all(header.data(), header.size());
-  for (int i = 0; i < kSlots; ++i) {
-    TelemetryWriter* expected = nullptr;
-    if (g_writers[i].compare_exchange_strong(expected, this)) {
-      slot_ = i;
-      break;
-    }
+  try {
+    write_all(header.data(), header.size());
+  } catch (...) {
+    close_quietly();
+    throw;
   }
+  TelemetrySpool* shared = g_spool.load();
+  shared_ = shared != nullptr && shared->in_use == 0;
+  if (shared_) {
+    spool_ = shared;
+  } else {
+    if (!own_) own_ = std::make_unique<TelemetrySpool>();
+    spool_ = own_.get();
+  }
+  spool_->lost_descriptor = 0;
+  spool_->base = header.size();
+  spool_->end = header.size();
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  spool_->in_use = 1;
 }
 
 void TelemetryWriter::row(const double* values) {
@@ -115,38 +219,41 @@ void TelemetryWriter::row(const double* values) {
     pos = static_cast<size_t>(r.ptr - line);
     line[pos++] = i + 1 < n_ ? ',' : '\n';
   }
-  if (used_ + pos > buffer_.size()) flush();
-  std::memcpy(buffer_.data() + used_, line, pos);
+  if (spool_->end - spool_->base + pos > TelemetrySpool::kCapacity) flush();
+  const uint64_t end = spool_->end;
+  std::memcpy(spool_->data + (end - spool_->base), line, pos);
   std::atomic_signal_fence(std::memory_order_seq_cst);
-  used_ = used_ + pos;  // the line is committed only now
+  spool_->end = end + pos;  // the line is committed only now
 }
 
 void TelemetryWriter::flush() {
-  if (fd_ < 0 || used_ == 0) return;
-  flushing_ = 1;
+  if (fd_ < 0 || spool_ == nullptr) return;
+  const uint64_t end = spool_->end;
+  if (end == spool_->base) return;
+  check_descriptor();
+  write_all(spool_->data, static_cast<size_t>(end - spool_->base));  // on error the rows stay
   std::atomic_signal_fence(std::memory_order_seq_cst);
-  try {
-    write_all(buffer_.data(), used_);
-  } catch (...) {
-    used_ = 0;
-    flushing_ = 0;
-    throw;
-  }
-  used_ = 0;
-  std::atomic_signal_fence(std::memory_order_seq_cst);
-  flushing_ = 0;
+  spool_->base = end;
+}
+
+void TelemetryWriter::release() noexcept {
+  if (spool_ == nullptr) return;
+  // Rows that could not be written stay in a shared spool for the supervisor.
+  if (!shared_ || spool_->end == spool_->base) spool_->in_use = 0;
+  spool_ = nullptr;
+  shared_ = false;
 }
 
 void TelemetryWriter::close() {
   if (fd_ < 0) return;
   try {
     flush();
+    check_descriptor();  // never close a descriptor that is no longer ours
   } catch (...) {
     close_quietly();
     throw;
   }
-  if (slot_ >= 0) g_writers[slot_].store(nullptr);
-  slot_ = -1;
+  release();
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) {
@@ -157,36 +264,15 @@ void TelemetryWriter::close() {
 
 void TelemetryWriter::close_quietly() noexcept {
   if (fd_ < 0) return;
-  if (slot_ >= 0) g_writers[slot_].store(nullptr);
-  slot_ = -1;
-  if (used_ > 0 && !flushing_) {
+  if (!lost_) {
     try {
-      write_all(buffer_.data(), used_);
+      flush();
     } catch (...) {
     }
-    used_ = 0;
   }
-  ::close(fd_);
+  release();
+  if (!lost_) ::close(fd_);
   fd_ = -1;
-}
-
-void TelemetryWriter::flush_all_from_signal() noexcept {
-  for (auto& slot : g_writers) {
-    TelemetryWriter* w = slot.load();
-    if (w == nullptr || w->fd_ < 0 || w->flushing_) continue;
-    w->flushing_ = 1;
-    const char* p = w->buffer_.data();
-    size_t n = w->used_;
-    while (n > 0) {
-      const ssize_t k = ::write(w->fd_, p, n);
-      if (k < 0 && errno == EINTR) continue;
-      if (k <= 0) break;
-      p += k;
-      n -= static_cast<size_t>(k);
-    }
-    w->used_ = 0;
-    w->flushing_ = 0;
-  }
 }
 
 }  // namespace usvsim

@@ -4,11 +4,19 @@
 // or never returns costs only its own run; the dead worker is replaced. The parent keeps a
 // pair of pipes per worker (run index out, result back) (bitwise: the same RunResult
 // a run in this process would give) and a small block of shared memory where the child keeps
-// its simulation time and, through PluginCallMarker, whether it is inside a plugin call; a
-// wall-clock watchdog kills a child that runs past its timeout. A run that ends abnormally
-// becomes a failed RunResult whose reason names the plugin, the signal and the time
-// ("plugin adrc: SIGSEGV in step at t = 60.02 s", "timeout after 30 s at t = 12.00 s"),
-// its telemetry.csv is cut back to complete lines and its summary.json says why.
+// its simulation time, through PluginCallMarker whether it is inside a plugin call, and its
+// telemetry spool (telemetry.hpp); a wall-clock watchdog kills a child that runs past its
+// timeout (SIGTERM, then SIGKILL a second later). A run that ends abnormally becomes a failed
+// RunResult whose reason names the plugin, the signal and the time ("plugin adrc: SIGSEGV in
+// step at t = 60.02 s", "timeout after 30 s at t = 12.00 s", "plugin x closed the host's
+// descriptors"), and its summary.json says why.
+//
+// The telemetry rows are safe whatever the plugin does to the child's signal handling or
+// descriptors: the rows not yet in telemetry.csv are in the shared spool, and the parent, which
+// no plugin code runs in, writes them into the file after every run (then cuts it back to
+// complete lines). A crash loses no committed row; the row path makes no syscall. The
+// alternative, the plugin alone in a process of its own, would cost a round trip between
+// processes on every controller tick.
 //
 // The parent is single-threaded while children are forked (run_isolated starts no threads),
 // so fork() is safe. SIGINT/SIGTERM during run_isolated stop it: no new run starts, the
@@ -47,6 +55,7 @@ struct IsolationOptions {
 struct IsolatedResult {
   RunResult result;
   bool interrupted = false;  // never finished: SIGINT/SIGTERM stopped the batch
+  bool died = false;         // its process ended (crash, exit, timeout) without giving a result
 };
 
 // Runs every job in its own child process, at most options.jobs at a time; results by index.
