@@ -3,9 +3,11 @@
 // false when the value is refused; the command then exits 2 (bad input).
 #pragma once
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 namespace usvsim::cli {
@@ -61,6 +63,24 @@ inline bool check_seed(const char* cmd, int64_t v) {
 inline bool check_not_empty(const char* cmd, const char* opt, const std::string& v) {
   if (!v.empty()) return true;
   std::fprintf(stderr, "%s: %s must not be empty\n", cmd, opt);
+  return false;
+}
+
+// Flushes standard output. When what was printed could not be written (now or by an earlier
+// printf: a full disk, a closed descriptor), prints "usvsim CMD: error: cannot write standard
+// output: REASON" (once a process) and returns false; the command then exits 1, the code of
+// every output error. `error`: the errno of a failed write the caller saw, if any.
+inline bool flush_stdout(const std::string& cmd, int error = 0) {
+  static bool reported = false;
+  errno = 0;
+  const bool ok = std::fflush(stdout) == 0 && std::ferror(stdout) == 0 && error == 0;
+  if (ok) return true;
+  const int e = error != 0 ? error : errno;
+  if (!reported) {
+    std::fprintf(stderr, "usvsim%s%s: error: cannot write standard output: %s\n",
+                 cmd.empty() ? "" : " ", cmd.c_str(), e != 0 ? std::strerror(e) : "write error");
+  }
+  reported = true;
   return false;
 }
 

@@ -20,7 +20,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -37,6 +36,7 @@
 #include "usvsim/mission.hpp"
 #include "usvsim/path.hpp"
 #include "usvsim/scenario.hpp"
+#include "usvsim/telemetry.hpp"
 #include "usvsim/vessel_asset.hpp"
 #include "usvsim/yaml_reader.hpp"
 
@@ -133,13 +133,11 @@ int run_plot(const json& doc, const fs::path& png) {
   }
   // The JSON goes through a temporary file next to the picture.
   const fs::path tmp = png.string() + ".path.json";
-  {
-    std::ofstream f(tmp);
-    if (!f) {
-      std::fprintf(stderr, "usvsim path: error: cannot write %s\n", tmp.c_str());
-      return 1;
-    }
-    f << doc.dump(1);
+  try {
+    usvsim::write_file_checked(tmp, doc.dump(1));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "usvsim path: error: %s\n", e.what());
+    return 1;
   }
   const int rc =
       usvsim::cli::run_python_tool("usvsim path", *script, {tmp.string(), "--out", png.string()});
@@ -326,11 +324,13 @@ usvsim::Path route_doc(const Options& o, std::optional<usvsim::HarbourMap>& map,
 int write_doc(const Options& o, const json& doc) {
   const std::string text = doc.dump(2) + "\n";
   if (o.output.empty() || o.output == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
+    const bool written = std::fwrite(text.data(), 1, text.size(), stdout) == text.size();
+    if (!usvsim::cli::flush_stdout("path", written ? 0 : errno)) return 1;
   } else {
-    std::ofstream f(o.output);
-    if (!(f << text)) {
-      std::fprintf(stderr, "usvsim path: error: cannot write %s\n", o.output.c_str());
+    try {
+      usvsim::write_file_checked(o.output, text);  // names the file and errno
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "usvsim path: error: %s\n", e.what());
       return 1;
     }
   }

@@ -1,13 +1,17 @@
 // usvsim run SCENARIO [--out DIR] [--seed N] [--duration S]: one run; telemetry.csv and
 // summary.json in DIR. Exit 0 on success, 1 on a failed run (the telemetry recorded up to
-// the failure is kept), 2 on a scenario error.
+// the failure is kept) or an output that cannot be written, 2 on a scenario error (a
+// controller plugin that is missing or refuses its config included, as in validate).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli_checks.hpp"
 #include "command_registry.hpp"
+#include "plugin_check.hpp"
 #include "usvsim/isolation.hpp"
 #include "usvsim/model.hpp"
 #include "usvsim/simulation.hpp"
@@ -56,6 +60,16 @@ usvsim::cli::CommandRegistrar reg{
         }
         for (const auto& w : model->warnings)
           std::fprintf(stderr, "%s: warning: %s\n", a->scenario.c_str(), w.c_str());
+        // A plugin that is missing or refuses its config is bad input, as in validate; one that
+        // crashes or hangs while loading is left to the run (a failed run with its summary).
+        std::vector<usvsim::Diagnostic> diags;
+        usvsim::cli::check_plugin(model->spec, diags, false,
+                                  a->timeout > 0.0 ? std::min(a->timeout, 30.0) : 30.0);
+        if (usvsim::isolation_interrupted()) return 130;
+        if (!diags.empty()) {
+          for (const auto& d : diags) std::fprintf(stderr, "%s\n", d.str().c_str());
+          return 2;
+        }
         usvsim::RunOptions ro;
         ro.out_dir = a->out;
         // The run in a child process (usvsim/isolation.hpp): a plugin that crashes, exits or

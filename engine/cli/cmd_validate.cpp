@@ -2,8 +2,6 @@
 // controller plugin (ABI check, create with the scenario's config, destroy: in a child
 // process, so a plugin that crashes while loading is a diagnostic, not a crash), print
 // FILE: ok or FILE:LINE:COL: error: MESSAGE lines; exit 2 on any error.
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -11,87 +9,11 @@
 #include <vector>
 
 #include "command_registry.hpp"
-#include "usvsim/isolation.hpp"
+#include "plugin_check.hpp"
 #include "usvsim/model.hpp"
-#include "usvsim/plugin_host.hpp"
 #include "usvsim/scenario.hpp"
 
 namespace {
-
-// Loads the scenario's controller plugin and creates (then destroys) a controller from its
-// config, in a child process; a problem becomes a diagnostic at the scenario's `controller`
-// section (file:line:col of the file that set it).
-void check_plugin(const usvsim::ScenarioSpec& spec, std::vector<usvsim::Diagnostic>& diags) {
-  if (!spec.controller) return;
-  const usvsim::ControllerSpec& c = *spec.controller;
-  usvsim::IsolatedRun job;
-  job.controller = c.plugin;
-  job.body = [&c](volatile double*) {
-    usvsim::RunResult r;
-    try {
-      auto plugin = usvsim::ControllerPlugin::load(c.plugin, c.config_yaml);
-      plugin.reset();
-    } catch (const std::exception& e) {
-      r.failed = true;
-      r.failure_reason = e.what();
-    }
-    return r;
-  };
-  usvsim::IsolationOptions iso;
-  iso.timeout_s = 30.0;  // loading and creating a controller takes milliseconds
-  const auto res = usvsim::run_isolated({job}, iso);
-  const usvsim::RunResult& r = res.front().result;
-  if (!r.failed) return;
-  usvsim::Diagnostic d = c.where;
-  std::string msg = r.failure_reason;
-  // The plugin's position is in the re-serialised config text, not the scenario: drop it
-  // and point at the key it names ('heading.wox') in the file that set the controller.
-  const std::string pos_prefix = "controller config line ";
-  if (const auto p = msg.find(pos_prefix); p != std::string::npos) {
-    if (const auto colon = msg.find(": ", p); colon != std::string::npos) {
-      msg.erase(p, colon + 2 - p);
-    }
-  }
-  try {
-    const YAML::Node root = YAML::LoadFile(c.where.file);
-    for (size_t q = msg.find('\''); q != std::string::npos; q = msg.find('\'', q + 1)) {
-      const size_t e = msg.find('\'', q + 1);
-      if (e == std::string::npos) break;
-      const std::string key = msg.substr(q + 1, e - q - 1);
-      YAML::Node n = root["controller"]["config"];
-      YAML::Mark mark;
-      bool found = !key.empty() && n.IsMap();
-      for (size_t a = 0; found && a <= key.size();) {
-        size_t b = key.find('.', a);
-        if (b == std::string::npos) b = key.size();
-        const std::string part = key.substr(a, b - a);
-        bool hit = false;
-        if (n.IsMap()) {
-          for (const auto& kv : n) {
-            if (kv.first.IsScalar() && kv.first.Scalar() == part) {
-              mark = kv.first.Mark();
-              n = kv.second;
-              hit = true;
-              break;
-            }
-          }
-        }
-        found = hit;
-        a = b + 1;
-      }
-      if (found && !mark.is_null()) {
-        d.line = mark.line + 1;
-        d.col = mark.column + 1;
-        msg = "controller.config." + key + ": " + msg;
-        break;
-      }
-      q = e;
-    }
-  } catch (const std::exception&) {
-  }
-  d.message = msg.rfind("controller.config.", 0) == 0 ? msg : "controller: " + msg;
-  diags.push_back(d);
-}
 
 // Returns the diagnostics of one file (a scenario, or a suite and every run it implies).
 std::vector<usvsim::Diagnostic> validate_one(const std::string& path) {
@@ -104,7 +26,7 @@ std::vector<usvsim::Diagnostic> validate_one(const std::string& path) {
           try {
             const auto spec = usvsim::load_scenario(c.scenario, {ctrl.file});
             (void)usvsim::compile(spec);
-            check_plugin(spec, all);
+            usvsim::cli::check_plugin(spec, all);
           } catch (const usvsim::ConfigError& e) {
             all.insert(all.end(), e.diagnostics().begin(), e.diagnostics().end());
           }
@@ -123,7 +45,7 @@ std::vector<usvsim::Diagnostic> validate_one(const std::string& path) {
     const auto spec = usvsim::load_scenario(path);
     (void)usvsim::compile(spec);
     std::vector<usvsim::Diagnostic> diags;
-    check_plugin(spec, diags);
+    usvsim::cli::check_plugin(spec, diags);
     return diags;
   } catch (const usvsim::ConfigError& e) {
     return e.diagnostics();

@@ -5,7 +5,9 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 
 namespace usvsim::cli {
@@ -14,6 +16,17 @@ std::vector<CommandEntry>& command_registry() {
   return registry;
 }
 }  // namespace usvsim::cli
+
+namespace {
+
+// Standard output is checked like any output file (cli_checks.hpp): exit 1 when it could not be
+// written, unless the command already failed with another code.
+int checked_stdout(const std::string& command, int rc) {
+  if (usvsim::cli::flush_stdout(command)) return rc;
+  return rc != 0 ? rc : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace usvsim::cli;
@@ -37,16 +50,18 @@ int main(int argc, char** argv) {
     // --help and --version print and exit 0; every other parse error is bad input: exit 2, the
     // same code as a scenario error, whatever CLI11's own code for it (105, 106, ...).
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return checked_stdout("", code == 0 ? 0 : 2);
   }
-  try {
-    for (auto* sub : app.get_subcommands()) {
-      auto it = runners.find(sub);
-      if (it != runners.end()) return it->second();
+  for (auto* sub : app.get_subcommands()) {
+    auto it = runners.find(sub);
+    if (it == runners.end()) continue;
+    int rc = 1;
+    try {
+      rc = it->second();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "usvsim: error: %s\n", e.what());
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "usvsim: error: %s\n", e.what());
-    return 1;
+    return checked_stdout(sub->get_name(), rc);
   }
   return 1;
 }

@@ -1,13 +1,16 @@
 // What the loader and the CLI refuse or report, as a user meets it (issue 13): a capsized
 // vessel ends its run as failed (run and bench), validate checks the path's clearance from the
 // quays, `usvsim plugins` survives a library whose constructor crashes, the CLI range checks of
-// render, verify and path, CSV escaping of case names in results.csv and summary.csv.
+// render, verify and path, CSV escaping of case names in results.csv and summary.csv, one
+// exit-code convention (bad input 2, a failed run or an output that cannot be written 1).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -328,4 +331,85 @@ TEST(ExitCodes, CommandLineErrorsAreBadInputInEveryCommand) {
            "render " + calm + " --overlay fancy", "verify --no-such-option",
            "path " + calm + " --no-such-option", "plugins --bogus"})
     EXPECT_EQ(usvsim(args, log), 2) << args << "\n" << slurp(log);
+}
+
+namespace {
+
+// `usvsim ARGS` with standard output to `out` (a file or /dev/full) and standard error to `log`.
+int usvsim_stdout_to(const std::string& args, const std::string& out, const fs::path& log) {
+  const std::string cmd = "USVSIM_PLUGIN_PATH=" + plugin_path() + " " +
+                          (kBin / "bin/usvsim").string() + " " + args + " > " + out + " 2> " +
+                          log.string();
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+}  // namespace
+
+// An output that cannot be written is an error in every command: a message naming the file (or
+// standard output) and exit status 1, the code of a failed run and of every output error.
+TEST(ExitCodes, StandardOutputWriteErrorsFailEveryCommand) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const auto dir = tmp("stdout_full");
+  const auto log = dir / "log.txt";
+  const std::string calm = (kSrc / "scenarios/paper/calm.yaml").string();
+  for (const std::string& args : std::vector<std::string>{
+           "validate " + calm, "plugins", "plugins --search-path", "plugins --config pid",
+           "path " + calm, "run " + calm + " --duration 1 --out " + (dir / "run").string(),
+           "--help", "run --help"}) {
+    EXPECT_EQ(usvsim_stdout_to(args, "/dev/null", log), 0) << args << "\n" << slurp(log);
+    EXPECT_EQ(usvsim_stdout_to(args, "/dev/full", log), 1) << args << "\n" << slurp(log);
+    EXPECT_THAT(slurp(log), HasSubstr("cannot write standard output: No space left on device"))
+        << args;
+  }
+}
+
+TEST(ExitCodes, OutputFileWriteErrorsFailVerifyAndPath) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const auto dir = tmp("file_full");
+  const auto log = dir / "log.txt";
+  const fs::path sc = dir / "spin.yaml";
+  std::ofstream(sc) << "base: " << (kSrc / "scenarios/manoeuvres/spin.yaml").string()
+                    << "\nsimulation: {duration: 3}\n";
+  const fs::path out = dir / "verify";
+  EXPECT_EQ(usvsim("verify " + sc.string() + " --out " + out.string(), log), 0) << slurp(log);
+  for (const char* file : {"verify.json", "verify_tracks.csv"}) {
+    fs::remove_all(out);
+    fs::create_directories(out);
+    fs::create_symlink("/dev/full", out / file);
+    EXPECT_EQ(usvsim("verify " + sc.string() + " --out " + out.string(), log), 1) << file;
+    EXPECT_THAT(slurp(log), HasSubstr("cannot write " + (out / file).string())) << slurp(log);
+  }
+  const std::string calm = (kSrc / "scenarios/paper/calm.yaml").string();
+  EXPECT_EQ(usvsim("path " + calm + " --output /dev/full", log), 1);
+  EXPECT_THAT(slurp(log), HasSubstr("cannot write /dev/full: No space left on device"));
+  // A regular file that cannot be completed keeps its previous content (temporary file and
+  // rename): here a folder where the file should be is refused and nothing is left behind.
+  fs::create_directories(dir / "p/taken.json");
+  EXPECT_EQ(usvsim("path " + calm + " --output " + (dir / "p/taken.json").string(), log), 1);
+  EXPECT_THAT(slurp(log), HasSubstr("cannot write " + (dir / "p/taken.json").string()));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "p"), fs::directory_iterator{}), 1);
+}
+
+// A controller config the plugin refuses is bad input in `run` as in `validate`: exit 2 and the
+// same diagnostic at the scenario's position, before any output is written.
+TEST(ExitCodes, APluginConfigThePluginRefusesIsBadInputInRun) {
+  const auto dir = tmp("plugin_config");
+  const auto log = dir / "log.txt";
+  for (const std::string& controller :
+       {std::string("controller:\n  plugin: adrc\n  config:\n    heading: {wox: 3}\n"),
+        std::string("controller: {plugin: test_create_fails}\n"),
+        std::string("controller: {plugin: no_such_plugin}\n")}) {
+    const fs::path f = dir / "s.yaml";
+    std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string() << "\n"
+                     << controller;
+    EXPECT_EQ(usvsim("validate " + f.string(), log), 2) << slurp(log);
+    std::string diagnostic = slurp(log);
+    diagnostic = diagnostic.substr(0, diagnostic.find('\n'));
+    fs::remove_all(dir / "out");
+    EXPECT_EQ(usvsim("run " + f.string() + " --duration 2 --out " + (dir / "out").string(), log), 2)
+        << controller << slurp(log);
+    EXPECT_THAT(slurp(log), HasSubstr(diagnostic)) << controller;
+    EXPECT_FALSE(fs::exists(dir / "out/summary.json")) << controller;
+  }
 }

@@ -304,7 +304,8 @@ TEST(WriteFileChecked, AFailedWriteNeverLeavesATruncatedFile) {
   EXPECT_EQ(names_in(dir), std::vector<std::string>{"summary.json"});
 }
 
-TEST(WriteFileChecked, ALinkIsFollowedAndKept) {
+// A symbolic link (as to /dev/stdout or /dev/full) is written through: the link stays.
+TEST(WriteFileChecked, ALinkIsWrittenThrough) {
   const fs::path dir = here("");
   usvsim::write_file_checked(dir / "target.json", "old");
   fs::create_symlink(dir / "target.json", dir / "link.json");

@@ -1,11 +1,15 @@
 #include "usvsim/verify.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "usvsim/hydro/maneuvering3dof.hpp"
 #include "usvsim/hydro/units.hpp"
+#include "usvsim/telemetry.hpp"
 
 namespace usvsim {
 
@@ -43,7 +47,7 @@ void write_verify_json(const VerifyResult& v, const std::filesystem::path& out_d
   j["heading_passed"] = v.heading_passed;
   j["passed"] = v.passed;
   if (v.run_failed) j["failure_reason"] = v.failure_reason;
-  std::ofstream(out_dir / "verify.json") << j.dump(2) << '\n';
+  write_file_checked(out_dir / "verify.json", j.dump(2) + '\n');  // throws naming the file
 }
 
 }  // namespace
@@ -94,6 +98,11 @@ VerifyResult verify(std::shared_ptr<const Model> model, const std::filesystem::p
       tracks << a.t << ',' << a.x << ',' << a.y << ',' << a.yaw << ',' << a.r << ',' << b.x() << ','
              << b.y() << ',' << ref.state().psi << ',' << ref.state().r << '\n';
     }
+  }
+  tracks.close();
+  if (!tracks) {
+    throw std::runtime_error("cannot write " + (out_dir / "verify_tracks.csv").string() + ": " +
+                             std::strerror(errno));
   }
   const RunResult run = sim.finish();
   VerifyResult v;

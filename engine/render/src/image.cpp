@@ -99,6 +99,7 @@ void write_png(const std::filesystem::path& file, const RgbImage& img, int level
   std::ofstream os(file, std::ios::binary);
   if (!os) fail(file, "cannot open for writing");
   os.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
+  os.close();  // the last block reaches the file only here
   if (!os) fail(file, "write failed");
 }
 

@@ -50,28 +50,18 @@ void write_in_place(const fs::path& file, const std::string& text) {
   }
 }
 
-// Where write_file_checked puts `file`: a symbolic link's final target, else `file` itself.
-fs::path destination_of(const fs::path& file) {
-  struct stat st {};
-  if (::lstat(file.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return file;
-  std::error_code ec;
-  fs::path target = fs::weakly_canonical(file, ec);
-  return ec ? file : target;
-}
-
 }  // namespace
 
 void write_file_checked(const fs::path& file, const std::string& text) {
   if (file.empty()) throw std::runtime_error("cannot write a file with an empty name");
-  const fs::path target = destination_of(file);
   struct stat st {};
-  const bool exists = ::stat(target.c_str(), &st) == 0;
+  const bool exists = ::lstat(file.c_str(), &st) == 0;
   if (exists && !S_ISREG(st.st_mode)) return write_in_place(file, text);
-  // A temporary file beside the target, renamed over it once complete.
+  // A temporary file beside it, renamed over it once complete.
   static std::atomic<unsigned> serial{0};
-  const fs::path tmp = target.parent_path() /
-                       ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) +
-                        "." + std::to_string(serial.fetch_add(1)));
+  const fs::path tmp =
+      file.parent_path() / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()) +
+                            "." + std::to_string(serial.fetch_add(1)));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + errno_text(errno));
   auto fail = [&](const char* what, int e) {
@@ -84,7 +74,7 @@ void write_file_checked(const fs::path& file, const std::string& text) {
     fail("cannot write ", e);
   }
   if (::close(fd) != 0) fail("cannot close ", errno);
-  if (::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot write ", errno);
+  if (::rename(tmp.c_str(), file.c_str()) != 0) fail("cannot write ", errno);
 }
 
 void set_telemetry_spool(TelemetrySpool* spool) { g_spool.store(spool); }

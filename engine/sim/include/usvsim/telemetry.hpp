@@ -22,9 +22,8 @@ namespace usvsim {
 // Writes `text` to `file` and closes it, checking every write and the close; throws
 // std::runtime_error naming the file and errno on failure. A regular file (or a new one) is
 // written to a temporary file in the same folder and renamed over `file`, so that a failed
-// write (ENOSPC) leaves the previous content, or no file, never a truncated one; a symbolic
-// link is followed and its target replaced. Anything else (a device, a FIFO) is written in
-// place.
+// write (ENOSPC) leaves the previous content, or no file, never a truncated one. Anything else
+// (a symbolic link, a device, a FIFO) is written through in place, as open(2) finds it.
 void write_file_checked(const std::filesystem::path& file, const std::string& text);
 
 // A text field of a CSV row (RFC 4180): quoted, with quotes doubled, when it holds a comma, a
