@@ -158,21 +158,21 @@ std::string death_reason(const ChildSlot& slot, int status) {
   return why;
 }
 
-// After a run (whatever its end): the telemetry rows left in the worker's spool go into the
-// run's telemetry.csv, which is then cut back to complete lines.
-void keep_telemetry(const IsolatedRun& run, ChildSlot& slot) {
+// After a run: the telemetry rows left in the worker's spool (by a child that died, or by a
+// close that failed) go into the run's telemetry.csv. After an abnormal end (`cut`) the file is
+// then cut back to complete lines, in case no spool held its rows.
+void keep_telemetry(const IsolatedRun& run, ChildSlot& slot, bool cut) {
   if (run.out_dir.empty() || !run.telemetry) {
     slot.spool.in_use = 0;
     return;
   }
   const std::filesystem::path file = run.out_dir / "telemetry.csv";
-  if (recover_telemetry(slot.spool, file)) return;
-  truncate_to_last_line(file);
+  if (!recover_telemetry(slot.spool, file) && cut) truncate_to_last_line(file);
 }
 
 // After an abnormal end: the telemetry, and a summary.json that says why.
 void finalise(const IsolatedRun& run, ChildSlot& slot, const RunResult& r) {
-  keep_telemetry(run, slot);
+  keep_telemetry(run, slot, true);
   if (run.out_dir.empty()) return;
   try {
     std::filesystem::create_directories(run.out_dir);
@@ -431,7 +431,7 @@ class WorkerPool {
       try {
         r = result_wire::decode(payload);
         // Rows a failed close left behind (the run's result then says why).
-        keep_telemetry(runs_[i], slots_[w]);
+        keep_telemetry(runs_[i], slots_[w], false);
       } catch (const std::exception&) {
         r = RunResult{};
         r.failed = true;
