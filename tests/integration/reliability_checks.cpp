@@ -1,8 +1,7 @@
 // What the loader and the CLI refuse or report, as a user meets it (issue 13): a capsized
 // vessel ends its run as failed (run and bench), validate checks the path's clearance from the
 // quays, `usvsim plugins` survives a library whose constructor crashes, the CLI range checks of
-// render, verify and path, CSV escaping of case names in results.csv and summary.csv, one
-// exit-code convention (bad input 2, a failed run or an output that cannot be written 1).
+// render, verify and path, CSV escaping of case names in results.csv and summary.csv.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
