@@ -315,7 +315,7 @@ TEST(CliRanges, RenderVerifyPathRefuseBadValues) {
 
 // One exit-code convention for every command: 0 ok (and --help), 2 for bad input, whether the
 // scenario is bad or the command line is (CLI11's own parse-error codes, 105/106/109, are
-// mapped to 2), 1 only for a run that failed.
+// mapped to 2), 1 only for a run that failed or an output that could not be written.
 TEST(ExitCodes, CommandLineErrorsAreBadInputInEveryCommand) {
   const auto dir = tmp("exit_codes");
   const auto log = dir / "log.txt";
