@@ -85,5 +85,12 @@ TEST(RenderPng, BrokenFilesAreClearErrors) {
   EXPECT_THROW(write_png(dir / "no-such-dir" / "x.png", noise_image(4, 4, 1)), std::runtime_error);
 }
 
+// A small PNG fits the stream's buffer and reaches the file only when it is closed: a full disk
+// there is an error too.
+TEST(RenderPng, AFullDiskIsAnError) {
+  if (!std::ifstream("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  EXPECT_THROW(write_png("/dev/full", noise_image(4, 4, 1)), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace usvsim::render
