@@ -123,8 +123,8 @@ usvsim::cli::CommandRegistrar reg{
         ro.frames = a->frames;
         if (ro.mp4.empty() && ro.frames.empty())
           // In the current folder, under the scenario's name made safe (no '/', "..", NUL).
-          ro.mp4 = (model->spec.name.empty() ? std::string("run")
-                                             : usvsim::safe_file_component(model->spec.name)) +
+          ro.mp4 = (model->name.empty() ? std::string("run")
+                                        : usvsim::safe_file_component(model->name)) +
                    ".mp4";
         if (!ro.mp4.empty() && (ro.render.width % 2 != 0 || ro.render.height % 2 != 0)) {
           std::fprintf(stderr,
@@ -160,9 +160,9 @@ usvsim::cli::CommandRegistrar reg{
         if (!a->quiet) {
           std::printf(
               "%s: %ld frames %dx%d at %g fps (t = %.2f .. %.2f s) in %.1f s (%.1f frames/s), %s\n",
-              model->spec.name.c_str(), r.frames, ro.render.width, ro.render.height, ro.fps,
-              r.first_t, r.last_t, r.wall_s,
-              r.wall_s > 0.0 ? static_cast<double>(r.frames) / r.wall_s : 0.0, r.context.c_str());
+              model->name.c_str(), r.frames, ro.render.width, ro.render.height, ro.fps, r.first_t,
+              r.last_t, r.wall_s, r.wall_s > 0.0 ? static_cast<double>(r.frames) / r.wall_s : 0.0,
+              r.context.c_str());
           if (!ro.mp4.empty()) std::printf("  video: %s\n", ro.mp4.c_str());
           if (!ro.frames.empty()) std::printf("  frames: %s/frame_*.png\n", ro.frames.c_str());
         }

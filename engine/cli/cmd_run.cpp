@@ -62,8 +62,8 @@ usvsim::cli::CommandRegistrar reg{
         // hangs still leaves complete telemetry lines and a summary.json with the reason.
         usvsim::IsolatedRun job;
         job.out_dir = ro.out_dir;
-        job.scenario = model->spec.name;
-        job.controller = model->spec.controller ? model->spec.controller->plugin : "open-loop";
+        job.scenario = model->name;
+        job.controller = model->controller_name;
         job.body = [&model, &ro](volatile double* t) { return usvsim::run_probed(model, ro, t); };
         usvsim::IsolationOptions iso;
         iso.timeout_s = a->timeout;
@@ -85,7 +85,7 @@ usvsim::cli::CommandRegistrar reg{
           std::printf("%s: %s, %.1f s simulated in %.3f s (%.0fx real time)\n", r.scenario.c_str(),
                       r.completed ? "completed" : "not completed", r.sim_time_s, r.wall_time_s,
                       r.real_time_factor);
-          if (model->route && model->spec.controller) {
+          if (model->route && model->controller) {
             std::printf(
                 "  rms_xte %.3f m, max_xte %.3f m, battery %.4f Ah motors (%.4f Ah with the hotel "
                 "load), time %.1f s, collisions %d\n",

@@ -62,7 +62,7 @@ TEST(RenderCli, RenderRunTimesFramesExactly) {
   const RenderRunResult r = render_run(model, o);
   ASSERT_EQ(r.frames, 5);
   ASSERT_EQ(times.size(), 5u);
-  const double half_dt = 0.5 * model->spec.simulation.dt;
+  const double half_dt = 0.5 * model->timing.dt;
   for (std::size_t k = 0; k < times.size(); ++k)
     EXPECT_NEAR(times[k], 1.0 + 0.1 * static_cast<double>(k), half_dt + 1e-12);
   EXPECT_FALSE(r.run.failed) << r.run.failure_reason;

@@ -119,6 +119,42 @@ TEST_F(Compile, TheSeaDependsOnTheSeedOnly) {
   EXPECT_EQ(phases_differ, static_cast<int>(a->waves.size()));
 }
 
+// reseed() is compile() with another seed: the same sea component for component, the seed the
+// run's streams start from, and the run-independent physics shared, not built again.
+TEST_F(Compile, ReseedIsCompileWithThatSeed) {
+  auto spec = usvsim::load_scenario(kSrc / "scenarios/paper/current_waves.yaml");
+  const auto base = usvsim::compile(spec);
+  spec.seed += 4;
+  const auto compiled = usvsim::compile(spec);
+  const auto reseeded = usvsim::reseed(*base, spec.seed);
+  EXPECT_EQ(reseeded->seed, spec.seed);
+  EXPECT_EQ(reseeded->physics, base->physics) << "the hull model and shapes are shared";
+  ASSERT_GT(compiled->waves.size(), 0u);
+  ASSERT_EQ(reseeded->waves.size(), compiled->waves.size());
+  for (size_t i = 0; i < compiled->waves.size(); ++i) {
+    const auto& a = reseeded->waves.component(i);
+    const auto& b = compiled->waves.component(i);
+    EXPECT_EQ(a.amplitude, b.amplitude);
+    EXPECT_EQ(a.omega, b.omega);
+    EXPECT_EQ(a.k, b.k);
+    EXPECT_EQ(a.direction, b.direction);
+    EXPECT_EQ(a.phase, b.phase);
+  }
+  EXPECT_NE(reseeded->waves.component(0).phase, base->waves.component(0).phase);
+}
+
+// The Model is closed: what a run reads of the scenario is compiled into its own fields.
+TEST_F(Compile, TheModelHoldsTheRunSettings) {
+  const auto m = paper("calm.yaml");
+  EXPECT_EQ(m->name, "calm");
+  EXPECT_EQ(m->controller_name, "adrc");  // base.yaml defaults to controllers/adrc.yaml
+  EXPECT_EQ(m->timing.controller_every,
+            std::llround(m->timing.controller_period / m->timing.dt));
+  EXPECT_GE(m->timing.telemetry_every, 1);
+  ASSERT_NE(m->physics, nullptr);
+  EXPECT_EQ(m->physics->hull().mass(), m->vessel.mass);
+}
+
 TEST_F(Compile, ExplicitInitialPoseOverridesThePathStart) {
   const fs::path dir = usvsim_test::tmp("initial_pose");
   std::ofstream(dir / "case.yaml") << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()

@@ -9,7 +9,9 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace usvsim {
 
@@ -80,24 +82,65 @@ std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& opt
 
 namespace {
 
-// One run, in its child process: the child loads and compiles the scenario itself, so the work
-// is the same as in-process and the results are bitwise the same.
-RunResult run_one(const SuiteSpec& suite, const BenchOptions& options, const BenchRun& run,
+// A case with one controller, compiled once in this process for all its repetitions: the
+// workers are forks of it, so they share the Model (copy-on-write) and each run only samples its
+// own seed's waves (reseed). Nothing of the plugin is loaded here (compile() only finds it): a
+// plugin that crashes while loading fails its runs in their workers, not the bench.
+struct CompiledCase {
+  bool loaded = false;                 // the scenario and its controller file were read
+  std::shared_ptr<const Model> model;  // compiled with the seed of the case's first run
+  std::string error;                   // why it could not be read or compiled
+};
+
+using CaseKey = std::pair<std::string, std::string>;  // scenario file, controller file
+
+CaseKey case_key(const BenchRun& run) {
+  return {run.scenario.string(), run.controller_file.string()};
+}
+
+std::map<CaseKey, CompiledCase> compile_cases(const SuiteSpec& suite, const BenchOptions& options,
+                                              const std::vector<BenchRun>& runs) {
+  std::map<CaseKey, CompiledCase> cases;
+  for (const BenchRun& run : runs) {
+    const auto [it, fresh] = cases.try_emplace(case_key(run));
+    if (!fresh) continue;
+    CompiledCase& c = it->second;
+    try {
+      ScenarioSpec spec = load_scenario(run.scenario, {run.controller_file});
+      c.loaded = true;
+      spec.seed = run.seed;
+      if (options.duration) {
+        spec.simulation.duration = *options.duration;
+      } else if (suite.duration) {
+        spec.simulation.duration = *suite.duration;
+      }
+      c.model = compile(spec);
+    } catch (const std::exception& e) {
+      c.error = e.what();
+    }
+  }
+  return cases;
+}
+
+// One run, in its worker process, of its case's Model with the run's seed: the same Model that
+// compiling the case with that seed gives, so the results are bitwise those of a run compiled
+// on its own.
+RunResult run_one(const BenchOptions& options, const BenchRun& run, const CompiledCase& c,
                   volatile double* sim_time) {
   RunResult result;
+  if (!c.loaded) {
+    result.failed = true;
+    result.failure_reason = c.error;
+    return result;
+  }
   try {
-    ScenarioSpec spec = load_scenario(run.scenario, {run.controller_file});
-    spec.seed = run.seed;
-    if (options.duration) {
-      spec.simulation.duration = *options.duration;
-    } else if (suite.duration) {
-      spec.simulation.duration = *suite.duration;
-    }
     std::filesystem::create_directories(run.run_dir);
+    if (!c.model) throw std::runtime_error(c.error);
     RunOptions ro;
     ro.out_dir = run.run_dir;
     ro.write_telemetry = options.keep_telemetry;
-    result = run_probed(compile(spec), ro, sim_time);
+    result =
+        run_probed(c.model->seed == run.seed ? c.model : reseed(*c.model, run.seed), ro, sim_time);
   } catch (const std::exception& e) {
     result.failed = true;
     result.failure_reason = e.what();
@@ -107,18 +150,20 @@ RunResult run_one(const SuiteSpec& suite, const BenchOptions& options, const Ben
 
 // Each run in its own child process (usvsim/isolation.hpp): a plugin that crashes, exits or
 // hangs fails only its own run.
-std::vector<IsolatedRun> isolated_jobs(const SuiteSpec& suite, const BenchOptions& options,
-                                       const std::vector<BenchRun>& runs) {
+std::vector<IsolatedRun> isolated_jobs(const BenchOptions& options,
+                                       const std::vector<BenchRun>& runs,
+                                       const std::map<CaseKey, CompiledCase>& cases) {
   std::vector<IsolatedRun> jobs_list(runs.size());
   for (size_t i = 0; i < runs.size(); ++i) {
     const BenchRun& run = runs[i];
+    const CompiledCase& c = cases.at(case_key(run));
     IsolatedRun& job = jobs_list[i];
     job.out_dir = run.run_dir;
     job.telemetry = options.keep_telemetry;
     job.scenario = run.case_name;
     job.controller = run.controller_name;
-    job.body = [&suite, &options, &run](volatile double* sim_time) -> RunResult {
-      return run_one(suite, options, run, sim_time);
+    job.body = [&options, &run, &c](volatile double* sim_time) -> RunResult {
+      return run_one(options, run, c, sim_time);
     };
   }
   return jobs_list;
@@ -143,7 +188,8 @@ BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   size_t done = 0;
 
-  std::vector<IsolatedRun> jobs_list = isolated_jobs(suite, options, report.runs);
+  const std::map<CaseKey, CompiledCase> cases = compile_cases(suite, options, report.runs);
+  std::vector<IsolatedRun> jobs_list = isolated_jobs(options, report.runs, cases);
   IsolationOptions iso;
   iso.jobs = jobs;
   iso.timeout_s = options.timeout_s;

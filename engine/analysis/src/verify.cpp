@@ -49,23 +49,22 @@ void write_verify_json(const VerifyResult& v, const std::filesystem::path& out_d
 }  // namespace
 
 VerifyResult verify(std::shared_ptr<const Model> model, const std::filesystem::path& out_dir) {
-  const ScenarioSpec& spec = model->spec;
-  if (!spec.thrust_program) {
+  if (!model->thrust_program) {
     throw ConfigError(
-        {{spec.file.string(), 0, 0, "verify needs an open-loop scenario with a thrust_program"}});
+        {{model->file.string(), 0, 0, "verify needs an open-loop scenario with a thrust_program"}});
   }
   std::filesystem::create_directories(out_dir);
   RunOptions ro;
   ro.out_dir = out_dir;
   Simulation sim(model, ro);
 
-  hydro::ManeuveringModel3Dof ref(model->vessel, fluid_properties(spec.environment));
+  hydro::ManeuveringModel3Dof ref(model->vessel, model->fluid);
   start_reference(*model, ref);
 
   std::ofstream tracks(out_dir / "verify_tracks.csv");
   tracks << "t[s],x_6dof[m],y_6dof[m],psi_6dof[rad],r_6dof[rad/"
             "s],x_3dof[m],y_3dof[m],psi_3dof[rad],r_3dof[rad/s]\n";
-  const double dt = spec.simulation.dt;
+  const double dt = model->timing.dt;
   std::vector<double> cmd(model->vessel.thrusters.size(), 0.0);
   double sum_e2 = 0.0, sum_h2 = 0.0, sum_r2 = 0.0, max_e = 0.0, dist = 0.0;
   long n = 0;
@@ -73,7 +72,7 @@ VerifyResult verify(std::shared_ptr<const Model> model, const std::filesystem::p
   const long every = std::max(1L, std::lround(0.1 / dt));
   long k = 0;
   while (!sim.done()) {
-    thrust_program_at(*spec.thrust_program, ref.time(), cmd);
+    thrust_program_at(*model->thrust_program, ref.time(), cmd);
     ref.set_thruster_commands(cmd);
     sim.step();
     ref.step(dt);
@@ -97,7 +96,7 @@ VerifyResult verify(std::shared_ptr<const Model> model, const std::filesystem::p
   }
   const RunResult run = sim.finish();
   VerifyResult v;
-  v.scenario = spec.name;
+  v.scenario = model->name;
   v.vessel = model->vessel.name;
   v.run_failed = run.failed;
   v.failure_reason = run.failure_reason;

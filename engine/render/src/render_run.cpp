@@ -19,8 +19,8 @@
 namespace usvsim::render {
 
 void apply_scenario_camera(const Model& model, CameraOptions& camera) {
-  camera.mode = parse_camera(model.spec.render.camera);
-  const auto& p = model.spec.render.fixed_camera_position;
+  camera.mode = parse_camera(model.render.camera);
+  const auto& p = model.render.fixed_camera_position;
   if (p.size() == 3) {
     camera.fixed_eye_N = Eigen::Vector3d(p[0], p[1], p[2]);
   } else {
@@ -232,8 +232,7 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
   };
   if (!opts.frames.empty()) std::filesystem::create_directories(opts.frames);
 
-  const ScenarioSpec& spec = model.spec;
-  const std::string controller = spec.controller ? spec.controller->plugin : "open-loop";
+  const std::string& controller = model.controller_name;
   const double dt_frame = 1.0 / opts.fps;
   std::vector<Eigen::Vector2d> track = history_before(src, renderer, opts.start, dt_frame);
 
@@ -258,7 +257,7 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
     in.hud.speed = src.speed();
     in.hud.cross_track_error = src.xte();
     in.hud.controller = controller;
-    in.hud.case_name = spec.name;
+    in.hud.case_name = model.name;
     renderer.draw(in);
     if (pipelined) {
       push(direct ? nullptr : renderer.read_rgba_pipelined());
@@ -325,9 +324,9 @@ RenderRunResult render_history(std::shared_ptr<const Model> model, const PoseHis
   check_options(opts, "render_history");
   HistorySource src(*model, history);
   RenderRunResult res = render_frames(*model, src, opts);
-  res.run.scenario = model->spec.name;
-  res.run.controller = model->spec.controller ? model->spec.controller->plugin : "open-loop";
-  res.run.seed = model->spec.seed;
+  res.run.scenario = model->name;
+  res.run.controller = model->controller_name;
+  res.run.seed = model->seed;
   res.run.sim_time_s = history.t.back();
   return res;
 }

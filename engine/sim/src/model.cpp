@@ -15,6 +15,12 @@ namespace usvsim {
 
 namespace {
 
+// The wave components of the seed's `waves` stream; none in calm water.
+hydro::WaveField sample_waves(const hydro::WaveSpec& ws, uint64_t seed) {
+  if (ws.kind == hydro::SpectrumKind::None || !(ws.hs > 0.0 || ws.wind_speed_19_5 > 0.0)) return {};
+  return hydro::WaveField::build(ws, hydro::stream_seed(seed, "waves"));
+}
+
 // Waves, current, wind.
 void compile_environment(const ScenarioSpec& spec, Model& model, std::vector<Diagnostic>& diags,
                          const Diagnostic& top) {
@@ -22,9 +28,8 @@ void compile_environment(const ScenarioSpec& spec, Model& model, std::vector<Dia
   try {
     hydro::WaveSpec ws = to_wave_spec(spec.environment.waves, spec.environment.gravity);
     ws.depth_ref = std::max(0.0, 0.5 * m->vessel.draft);
-    if (ws.kind != hydro::SpectrumKind::None && (ws.hs > 0.0 || ws.wind_speed_19_5 > 0.0)) {
-      m->waves = hydro::WaveField::build(ws, hydro::stream_seed(spec.seed, "waves"));
-    }
+    m->wave_spec = ws;
+    m->waves = sample_waves(ws, spec.seed);
   } catch (const std::exception& e) {
     diags.push_back(at(top, std::string("environment.waves: ") + e.what()));
   }
@@ -82,6 +87,9 @@ void compile_allocation(const ScenarioSpec& spec, Model& model) {
     m->exact_mixer.thrusters[i] = m->thruster_axes[i];
   }
   m->exact_mixer.weights = spec.allocation.weights;
+  if (spec.allocation.mixer != MixerChoice::None) {
+    m->mixing = spec.allocation.mixer == MixerChoice::Exact ? MixerKind::Exact : MixerKind::Paper;
+  }
   m->delay.enabled = spec.allocation.delay_compensation;
   m->delay.tau_d = spec.allocation.tau_d;
   m->delay.lead_ratio = spec.allocation.lead_ratio;
@@ -126,11 +134,86 @@ void check_thrusters_and_plugin(const ScenarioSpec& spec, const Model& model,
   }
 }
 
+bool wants(const OutputSpec& o, const char* channel) {
+  return std::find(o.channels.begin(), o.channels.end(), "all") != o.channels.end() ||
+         std::find(o.channels.begin(), o.channels.end(), channel) != o.channels.end();
+}
+
+// What the run is, how it is stepped and recorded, and what drives it: the spec's sections
+// that a Simulation needs, as the Model's own fields.
+void compile_run(const ScenarioSpec& spec, Model& m) {
+  m.name = spec.name;
+  m.file = spec.file;
+  m.seed = spec.seed;
+  m.controller_name = spec.controller ? spec.controller->plugin : "open-loop";
+  const SimulationSpec& sim = spec.simulation;
+  m.timing.dt = sim.dt;
+  m.timing.duration = sim.duration;
+  m.timing.controller_period = sim.controller_period;
+  m.timing.controller_every = std::max<int64_t>(1, std::llround(sim.controller_period / sim.dt));
+  m.timing.telemetry_every =
+      std::max<int64_t>(1, std::llround(1.0 / (spec.output.telemetry_rate * sim.dt)));
+  m.timing.stop_at_path_end = sim.stop_at_path_end;
+  m.channels.thrusters = wants(spec.output, "thrusters");
+  m.channels.control = wants(spec.output, "control");
+  m.channels.environment = wants(spec.output, "environment");
+  const auto& ch = spec.output.channels;
+  m.channels.forces = std::find(ch.begin(), ch.end(), "forces") != ch.end();
+  m.fluid = fluid_properties(spec.environment);
+  m.sensors = spec.sensors;
+  if (spec.controller)
+    m.controller = PluginController{spec.controller->plugin, spec.controller->config_yaml};
+  m.thrust_program = spec.thrust_program;
+  m.render = spec.render;
+}
+
+// The constant part of the controller input: vessel constants about the CG, thrust limits,
+// the period and the ABI 1.2 manoeuvring model in the scenario's water.
+void compile_controller_constants(Model& m) {
+  const hydro::VesselParams& v = m.vessel;
+  usvsim_vessel_constants& c = m.controller_constants.vessel;
+  c.struct_size = sizeof(usvsim_vessel_constants);
+  c.n_thrusters = static_cast<uint32_t>(std::min<size_t>(v.thrusters.size(), USVSIM_MAX_THRUSTERS));
+  c.mass = v.mass;
+  c.inertia_zz = v.inertia_cg_B(2, 2);  // about the CG, as controller_abi.h documents
+  c.x_cg = v.r_cg_B.x();
+  c.added_mass_surge = v.hydrostatics.added_mass[0];
+  c.added_mass_sway = v.hydrostatics.added_mass[1];
+  c.added_inertia_yaw = v.hydrostatics.added_mass[5];
+  c.length = v.length_oa;
+  c.x_bow_thruster = m.mixer.x_bt;
+  c.y_stern_thruster = m.mixer.y_st;
+  c.alpha_stern = m.mixer.alpha;
+  for (uint32_t i = 0; i < c.n_thrusters; ++i) {
+    c.thrust_max[i] = v.thrusters[i].max_thrust;
+    c.thrust_min[i] = v.thrusters[i].min_thrust;
+  }
+  m.controller_constants.input_flags =
+      fill_maneuvering_model(v, m.fluid, m.controller_constants.model) ? USVSIM_IN_MODEL : 0u;
+}
+
+// The run-independent physics: hull model and collision shapes, the quays as N-frame polygons.
+void compile_physics(Model& m, std::vector<Diagnostic>& diags, const Diagnostic& top) {
+  QuayList quays;
+  if (m.map) {
+    for (const auto& q : m.map->quays) {
+      std::vector<Eigen::Vector2d> poly;
+      for (const auto& v : q.vertices) poly.emplace_back(v.x, v.y);
+      quays.push_back(std::move(poly));
+    }
+  }
+  try {
+    m.physics = std::make_shared<const PhysicsModel>(m.vessel, m.fluid, quays);
+  } catch (const std::invalid_argument& e) {
+    diags.push_back(at(top, "vessel " + m.vessel.name + ": " + e.what()));
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
   auto m = std::make_shared<Model>();
-  m->spec = spec;
+  compile_run(spec, *m);
   std::vector<Diagnostic> diags;
   const Diagnostic top{spec.file.string(), 0, 0, ""};
 
@@ -155,7 +238,16 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
   compile_guidance(spec, *m);
   compile_allocation(spec, *m);
   check_thrusters_and_plugin(spec, *m, diags, top);
+  if (diags.empty()) compile_physics(*m, diags, top);
   if (!diags.empty()) throw ConfigError(std::move(diags));
+  if (m->route) compile_controller_constants(*m);
+  return m;
+}
+
+std::shared_ptr<const Model> reseed(const Model& model, uint64_t seed) {
+  auto m = std::make_shared<Model>(model);
+  m->seed = seed;
+  m->waves = sample_waves(m->wave_spec, seed);
   return m;
 }
 

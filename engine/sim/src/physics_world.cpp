@@ -67,8 +67,88 @@ Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q) {
   return Eigen::Vector3d(roll, pitch, yaw);
 }
 
-struct PhysicsWorld::Impl {
+// A quay edge: its box shape and pose (PhysicsModel), a static body in each world.
+struct QuayEdge {
+  std::unique_ptr<btBoxShape> shape;
+  btTransform pose;
+};
+
+struct PhysicsModel::Impl {
+  hydro::VesselParams vessel;
+  hydro::FluidProperties fluid;
   hydro::HullModel hull;
+  std::unique_ptr<btConvexHullShape> hull_shape;
+  std::vector<QuayEdge> quays;
+
+  Impl(const hydro::VesselParams& v, const hydro::FluidProperties& f, const QuayList& quay_list)
+      : vessel(v), fluid(f), hull(v, loaded_hydrostatics(v), f) {
+    build_hull_shape();
+    build_quays(quay_list);
+  }
+
+  // Collision shape: convex hull of the section vertices (CG-relative); end sections at
+  // their outer faces so that the shape spans the whole hull length.
+  void build_hull_shape() {
+    hull_shape = std::make_unique<btConvexHullShape>();
+    const size_t ns = vessel.hull.size();
+    for (size_t i = 0; i < ns; ++i) {
+      const auto& s = vessel.hull[i];
+      std::vector<double> xs{s.x_B};
+      if (i == 0) xs = {s.x_B - 0.5 * s.dx, s.x_B};
+      if (i + 1 == ns) xs = {s.x_B, s.x_B + 0.5 * s.dx};
+      for (double x : xs) {
+        for (const auto& p : s.yz) {
+          hull_shape->addPoint(
+              bt(Eigen::Vector3d(Eigen::Vector3d(x, p.x(), p.y()) - vessel.r_cg_B)), false);
+        }
+      }
+    }
+    hull_shape->recalcLocalAabb();
+    hull_shape->optimizeConvexHull();
+    hull_shape->setMargin(0.01);
+  }
+
+  // Quays: one static box per polygon edge, on the land side.
+  void build_quays(const QuayList& quay_list) {
+    for (const auto& poly : quay_list) {
+      const size_t n = poly.size();
+      if (n < 3) throw std::invalid_argument("PhysicsWorld: a quay polygon needs >= 3 vertices");
+      // interior on the left for positive area
+      const double side = hydro::signed_area(poly) >= 0.0 ? 1.0 : -1.0;
+      for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
+        const Eigen::Vector2d d = b - a;
+        const double len = d.norm();
+        if (len < 1e-6) continue;
+        const Eigen::Vector2d tan = d / len;
+        const Eigen::Vector2d nrm = side * Eigen::Vector2d(-tan.y(), tan.x());  // towards the land
+        const Eigen::Vector2d c = 0.5 * (a + b) + 0.5 * kQuayThickness * nrm;
+        QuayEdge q;
+        q.shape = std::make_unique<btBoxShape>(
+            btVector3(0.5 * len, 0.5 * kQuayThickness, 0.5 * (kQuayBottom - kQuayTop)));
+        q.pose.setIdentity();
+        q.pose.setOrigin(btVector3(c.x(), c.y(), 0.5 * (kQuayTop + kQuayBottom)));
+        q.pose.setRotation(btQuaternion(btVector3(0, 0, 1), std::atan2(tan.y(), tan.x())));
+        quays.push_back(std::move(q));
+      }
+    }
+  }
+};
+
+PhysicsModel::PhysicsModel(const hydro::VesselParams& vessel, const hydro::FluidProperties& fluid,
+                           const QuayList& quays) {
+  const Eigen::Vector3d I = vessel.inertia_cg_B.diagonal();
+  if (!(I.minCoeff() > 0.0)) throw std::invalid_argument("PhysicsWorld: inertia must be > 0");
+  impl_ = std::make_unique<const Impl>(vessel, fluid, quays);
+}
+PhysicsModel::~PhysicsModel() = default;
+const hydro::VesselParams& PhysicsModel::vessel() const { return impl_->vessel; }
+const hydro::HullModel& PhysicsModel::hull() const { return impl_->hull; }
+const hydro::FluidProperties& PhysicsModel::fluid() const { return impl_->fluid; }
+
+struct PhysicsWorld::Impl {
+  std::shared_ptr<const PhysicsModel> model;  // shared, immutable: hull model and shapes
+  const hydro::HullModel& hull;
   hydro::ThrusterBank thrusters;
   EnvironmentModels env;
   hydro::WindageParams windage;
@@ -90,22 +170,21 @@ struct PhysicsWorld::Impl {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
-  std::unique_ptr<btConvexHullShape> hull_shape;
   std::unique_ptr<btRigidBody> body;
-  std::vector<std::unique_ptr<btCollisionShape>> quay_shapes;
   std::vector<std::unique_ptr<btRigidBody>> quay_bodies;
   int collisions = 0;
   bool contact = false;
 
-  Impl(const hydro::VesselParams& v, const EnvironmentModels& e, double step)
-      : hull(v, loaded_hydrostatics(v), e.fluid),
-        thrusters(v.thrusters, v.electrical, e.fluid.rho),
+  Impl(std::shared_ptr<const PhysicsModel> pm, const EnvironmentModels& e, double step)
+      : model(std::move(pm)),
+        hull(model->hull()),
+        thrusters(model->vessel().thrusters, model->vessel().electrical, e.fluid.rho),
         env(e),
-        windage(v.windage),
+        windage(model->vessel().windage),
         dt(step),
-        mass(v.mass),
-        draft(v.hydrostatics.draft),
-        r_cg(v.r_cg_B) {
+        mass(model->vessel().mass),
+        draft(model->vessel().hydrostatics.draft),
+        r_cg(model->vessel().r_cg_B) {
     if (env.waves != nullptr) reflection = hydro::ReflectionSea(hull.reflection(), *env.waves);
   }
 
@@ -147,58 +226,16 @@ struct PhysicsWorld::Impl {
     body->applyTorque(bt(Eigen::Vector3d(R * applied.M_B)));
   }
 
-  // Collision shape: convex hull of the section vertices (CG-relative); end sections at
-  // their outer faces so that the shape spans the whole hull length.
-  void build_hull_shape(const hydro::VesselParams& vessel) {
-    hull_shape = std::make_unique<btConvexHullShape>();
-    const size_t ns = vessel.hull.size();
-    for (size_t i = 0; i < ns; ++i) {
-      const auto& s = vessel.hull[i];
-      std::vector<double> xs{s.x_B};
-      if (i == 0) xs = {s.x_B - 0.5 * s.dx, s.x_B};
-      if (i + 1 == ns) xs = {s.x_B, s.x_B + 0.5 * s.dx};
-      for (double x : xs) {
-        for (const auto& p : s.yz) {
-          hull_shape->addPoint(
-              bt(Eigen::Vector3d(Eigen::Vector3d(x, p.x(), p.y()) - vessel.r_cg_B)), false);
-        }
-      }
-    }
-    hull_shape->recalcLocalAabb();
-    hull_shape->optimizeConvexHull();
-    hull_shape->setMargin(0.01);
-  }
-
-  // Quays: one static box per polygon edge, on the land side.
-  void add_quays(const QuayList& quays) {
-    for (const auto& poly : quays) {
-      const size_t n = poly.size();
-      if (n < 3) throw std::invalid_argument("PhysicsWorld: a quay polygon needs >= 3 vertices");
-      // interior on the left for positive area
-      const double side = hydro::signed_area(poly) >= 0.0 ? 1.0 : -1.0;
-      for (size_t i = 0; i < n; ++i) {
-        const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
-        const Eigen::Vector2d d = b - a;
-        const double len = d.norm();
-        if (len < 1e-6) continue;
-        const Eigen::Vector2d tan = d / len;
-        const Eigen::Vector2d nrm = side * Eigen::Vector2d(-tan.y(), tan.x());  // towards the land
-        const Eigen::Vector2d c = 0.5 * (a + b) + 0.5 * kQuayThickness * nrm;
-        auto shape = std::make_unique<btBoxShape>(
-            btVector3(0.5 * len, 0.5 * kQuayThickness, 0.5 * (kQuayBottom - kQuayTop)));
-        btTransform qt;
-        qt.setIdentity();
-        qt.setOrigin(btVector3(c.x(), c.y(), 0.5 * (kQuayTop + kQuayBottom)));
-        qt.setRotation(btQuaternion(btVector3(0, 0, 1), std::atan2(tan.y(), tan.x())));
-        btRigidBody::btRigidBodyConstructionInfo qi(0.0, nullptr, shape.get());
-        qi.m_startWorldTransform = qt;
-        qi.m_friction = 0.3;
-        qi.m_restitution = 0.0;
-        auto qb = std::make_unique<btRigidBody>(qi);
-        world.addRigidBody(qb.get());
-        quay_shapes.push_back(std::move(shape));
-        quay_bodies.push_back(std::move(qb));
-      }
+  // Quays: a static body per edge shape of the model, on the land side.
+  void add_quays() {
+    for (const QuayEdge& q : model->impl_->quays) {
+      btRigidBody::btRigidBodyConstructionInfo qi(0.0, nullptr, q.shape.get());
+      qi.m_startWorldTransform = q.pose;
+      qi.m_friction = 0.3;
+      qi.m_restitution = 0.0;
+      auto qb = std::make_unique<btRigidBody>(qi);
+      world.addRigidBody(qb.get());
+      quay_bodies.push_back(std::move(qb));
     }
   }
 
@@ -224,16 +261,19 @@ struct PhysicsWorld::Impl {
 };
 
 PhysicsWorld::PhysicsWorld(const hydro::VesselParams& vessel, const EnvironmentModels& env,
-                           const QuayList& quays, double dt, const InitialPose& pose) {
+                           const QuayList& quays, double dt, const InitialPose& pose)
+    : PhysicsWorld(std::make_shared<const PhysicsModel>(vessel, env.fluid, quays), env, dt, pose) {}
+
+PhysicsWorld::PhysicsWorld(std::shared_ptr<const PhysicsModel> model, const EnvironmentModels& env,
+                           double dt, const InitialPose& pose) {
   if (!(dt > 0.0) || dt > 0.1) throw std::invalid_argument("PhysicsWorld: dt must be in (0, 0.1]");
-  const Eigen::Vector3d I = vessel.inertia_cg_B.diagonal();
-  if (!(I.minCoeff() > 0.0)) throw std::invalid_argument("PhysicsWorld: inertia must be > 0");
-  impl_ = std::make_unique<Impl>(vessel, env, dt);
+  if (!model) throw std::invalid_argument("PhysicsWorld: no PhysicsModel");
+  impl_ = std::make_unique<Impl>(std::move(model), env, dt);
   Impl& m = *impl_;
+  const hydro::VesselParams& vessel = m.model->vessel();
+  const Eigen::Vector3d I = vessel.inertia_cg_B.diagonal();
   m.world.setGravity(btVector3(0, 0, 0));
   m.world.setInternalTickCallback(&Impl::pre_tick, &m, true);
-
-  m.build_hull_shape(vessel);
 
   // Initial pose: the equilibrium unless given.
   const hydro::HydrostaticSummary& hs = m.hull.hydrostatics();
@@ -248,7 +288,8 @@ PhysicsWorld::PhysicsWorld(const hydro::VesselParams& vessel, const EnvironmentM
   btTransform T;
   T.setBasis(bt_mat(R));
   T.setOrigin(bt(p_C));
-  btRigidBody::btRigidBodyConstructionInfo ci(vessel.mass, nullptr, m.hull_shape.get(), bt(I));
+  btRigidBody::btRigidBodyConstructionInfo ci(vessel.mass, nullptr,
+                                              m.model->impl_->hull_shape.get(), bt(I));
   ci.m_startWorldTransform = T;
   ci.m_friction = 0.3;
   ci.m_restitution = 0.0;
@@ -262,7 +303,7 @@ PhysicsWorld::PhysicsWorld(const hydro::VesselParams& vessel, const EnvironmentM
   m.body->setLinearVelocity(bt(Eigen::Vector3d(R * Eigen::Vector3d(pose.u, 0.0, 0.0))));
   m.world.addRigidBody(m.body.get());
 
-  m.add_quays(quays);
+  m.add_quays();
 }
 
 PhysicsWorld::~PhysicsWorld() {

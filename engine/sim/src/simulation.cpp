@@ -24,11 +24,6 @@ namespace usvsim {
 
 namespace {
 
-bool wants(const OutputSpec& o, const char* channel) {
-  return std::find(o.channels.begin(), o.channels.end(), "all") != o.channels.end() ||
-         std::find(o.channels.begin(), o.channels.end(), channel) != o.channels.end();
-}
-
 // Reference-point pose and body velocities, flattened for telemetry.
 struct BodyTelemetry {
   double x, y, z, roll, pitch, yaw, u, v, w, p, q, r;
@@ -72,52 +67,42 @@ struct Simulation::Impl {
       : model(std::move(m)),
         opt(o),
         current(model->current),
-        wind(model->wind, hydro::stream_seed(model->spec.seed, "gusts")),
-        sensors(model->spec.sensors, hydro::stream_seed(model->spec.seed, "sensors"),
-                model->spec.simulation.controller_period),
+        wind(model->wind, hydro::stream_seed(model->seed, "gusts")),
+        sensors(model->sensors, hydro::stream_seed(model->seed, "sensors"),
+                model->timing.controller_period),
         metrics(model->vessel.thrusters.size()),
         capsize(model->vessel.capsize) {
-    const ScenarioSpec& spec = model->spec;
     wall0 = std::chrono::steady_clock::now();
-    dt = spec.simulation.dt;
-    duration = opt.duration.value_or(spec.simulation.duration);
-    ctrl_every = std::max<int64_t>(1, std::llround(spec.simulation.controller_period / dt));
-    tel_every = std::max<int64_t>(1, std::llround(1.0 / (spec.output.telemetry_rate * dt)));
+    dt = model->timing.dt;
+    duration = opt.duration.value_or(model->timing.duration);
+    ctrl_every = model->timing.controller_every;
+    tel_every = model->timing.telemetry_every;
     const size_t n_thr = model->vessel.thrusters.size();
     loop.cmd.assign(n_thr, 0.0);
     loop.snap.thrust_cmd.assign(n_thr, 0.0);
     loop.snap.thrust.assign(n_thr, 0.0);
-    tel_thrusters = wants(spec.output, "thrusters");
-    closed_loop = spec.controller.has_value() || opt.controller != nullptr;
-    if (opt.controller && (!model->route || spec.thrust_program)) {
+    tel_thrusters = model->channels.thrusters;
+    closed_loop = model->controller.has_value() || opt.controller != nullptr;
+    if (opt.controller && (!model->route || model->thrust_program)) {
       throw std::invalid_argument(
           "a controller given to the Simulation needs a scenario with a mission and no "
           "thrust_program");
     }
-    tel_control = wants(spec.output, "control") && closed_loop;
-    tel_env = wants(spec.output, "environment");
-    tel_forces = std::find(spec.output.channels.begin(), spec.output.channels.end(), "forces") !=
-                 spec.output.channels.end();
+    tel_control = model->channels.control && closed_loop;
+    tel_env = model->channels.environment;
+    tel_forces = model->channels.forces;
 
     EnvironmentModels env;
     env.waves = &model->waves;
     env.current = &current;
     env.wind = &wind;
-    env.fluid = fluid_properties(spec.environment);
-    QuayList quays;
-    if (model->map) {
-      for (const auto& q : model->map->quays) {
-        std::vector<Eigen::Vector2d> poly;
-        for (const auto& v : q.vertices) poly.emplace_back(v.x, v.y);
-        quays.push_back(std::move(poly));
-      }
-    }
+    env.fluid = model->fluid;
     InitialPose pose;
     pose.x_N = model->start.x;
     pose.y_N = model->start.y;
     pose.psi = model->start.psi;
     pose.u = model->start_speed;
-    world = std::make_unique<PhysicsWorld>(model->vessel, env, quays, dt, pose);
+    world = std::make_unique<PhysicsWorld>(model->physics, env, dt, pose);
 
     if (model->route) {
       truth_tracker = std::make_unique<PathTracker>(model->route->path, model->guidance.tracker);
@@ -128,54 +113,30 @@ struct Simulation::Impl {
       if (opt.controller) {
         controller = opt.controller;
       } else {
-        controller = ControllerPlugin::load(spec.controller->plugin, spec.controller->config_yaml);
+        controller =
+            ControllerPlugin::load(model->controller->plugin, model->controller->config_yaml);
       }
-      controller->reset(hydro::stream_seed(spec.seed, "controller"));
+      controller->reset(hydro::stream_seed(model->seed, "controller"));
       // One allocator: the chosen mixer and the compensator; with mixer: none it only
       // compensates a plugin's direct thruster commands.
-      const bool mixes = spec.allocation.mixer != MixerChoice::None;
+      const bool mixes = model->mixing.has_value();
       if (n_thr == 3 && (mixes || model->delay.enabled)) {
-        const MixerKind kind =
-            spec.allocation.mixer == MixerChoice::Exact ? MixerKind::Exact : MixerKind::Paper;
-        allocator = std::make_unique<Allocator>(kind, model->mixer, model->exact_mixer,
-                                                model->delay, spec.simulation.controller_period);
+        allocator = std::make_unique<Allocator>(model->mixing.value_or(MixerKind::Paper),
+                                                model->mixer, model->exact_mixer, model->delay,
+                                                model->timing.controller_period);
       }
       mixes_forces = mixes;
-      fill_constants();
+      in.vessel = model->controller_constants.vessel;
+      in.model = model->controller_constants.model;
+      in_flags_model = model->controller_constants.input_flags;
+      in.struct_size = sizeof(usvsim_controller_input);
+      in.period = model->timing.controller_period;
     }
     if (!opt.out_dir.empty()) {
       std::filesystem::create_directories(opt.out_dir);
       write_path_files(*model, opt.out_dir);
     }
     update_snapshot(body_of(*world));  // a viewer sees the start pose before the first step
-  }
-
-  void fill_constants() {
-    const auto& v = model->vessel;
-    usvsim_vessel_constants& c = in.vessel;
-    c.struct_size = sizeof(usvsim_vessel_constants);
-    c.n_thrusters =
-        static_cast<uint32_t>(std::min<size_t>(v.thrusters.size(), USVSIM_MAX_THRUSTERS));
-    c.mass = v.mass;
-    c.inertia_zz = v.inertia_cg_B(2, 2);  // about the CG, as controller_abi.h documents
-    c.x_cg = v.r_cg_B.x();
-    c.added_mass_surge = v.hydrostatics.added_mass[0];
-    c.added_mass_sway = v.hydrostatics.added_mass[1];
-    c.added_inertia_yaw = v.hydrostatics.added_mass[5];
-    c.length = v.length_oa;
-    c.x_bow_thruster = model->mixer.x_bt;
-    c.y_stern_thruster = model->mixer.y_st;
-    c.alpha_stern = model->mixer.alpha;
-    for (uint32_t i = 0; i < c.n_thrusters; ++i) {
-      c.thrust_max[i] = v.thrusters[i].max_thrust;
-      c.thrust_min[i] = v.thrusters[i].min_thrust;
-    }
-    in.struct_size = sizeof(usvsim_controller_input);
-    in.period = model->spec.simulation.controller_period;
-    // ABI 1.2: the 3-DOF model `verify` uses, in the scenario's water.
-    in_flags_model = fill_maneuvering_model(v, fluid_properties(model->spec.environment), in.model)
-                         ? USVSIM_IN_MODEL
-                         : 0u;
   }
 
   void fail(const std::string& why) {
@@ -186,9 +147,8 @@ struct Simulation::Impl {
 
   // Controller tick: sensors -> guidance -> plugin -> allocation -> thruster commands.
   void control(const BodyTelemetry& b, double t) {
-    const ScenarioSpec& spec = model->spec;
-    if (spec.thrust_program) {
-      thrust_program_at(*spec.thrust_program, t, loop.cmd);
+    if (model->thrust_program) {
+      thrust_program_at(*model->thrust_program, t, loop.cmd);
       return;
     }
     PlanarState truth{b.x, b.y, b.yaw, b.u, b.v, b.r};
@@ -200,7 +160,7 @@ struct Simulation::Impl {
     const double c = std::cos(meas.psi), s = std::sin(meas.psi);
     gi.v_N = c * meas.u - s * meas.v;
     gi.v_E = s * meas.u + c * meas.v;
-    gi.dt = loop.tick == 0 ? 0.0 : spec.simulation.controller_period;  // s since the last update
+    gi.dt = loop.tick == 0 ? 0.0 : model->timing.controller_period;  // s since the last update
     const GuidanceOutput& g = guidance->update(gi);
     in.step_index = static_cast<uint32_t>(loop.tick / ctrl_every);
     in.t = t;
@@ -404,7 +364,7 @@ struct Simulation::Impl {
         if (tp.finished && !loop.completed && closed_loop) {
           loop.completed = true;
           loop.completion_time = world->time();
-          if (spec().simulation.stop_at_path_end) loop.done = true;
+          if (model->timing.stop_at_path_end) loop.done = true;
         }
       }
       const auto& th = world->thrusters();
@@ -420,7 +380,7 @@ struct Simulation::Impl {
       if (loop.tick % tel_every == 0 || loop.done) write_row(b);
       if (world->time() >= duration - 0.5 * dt) {
         loop.done = true;
-        if (spec().thrust_program) {
+        if (model->thrust_program) {
           loop.completed = true;
           loop.completion_time = world->time();
         }
@@ -487,17 +447,14 @@ struct Simulation::Impl {
     if (guidance) guidance = s.guidance->clone();
   }
 
-  const ScenarioSpec& spec() const { return model->spec; }
   std::array<bool, USVSIM_MAX_THRUSTERS> sat_buf{};
   std::array<double, USVSIM_MAX_THRUSTERS> thrust_buf{};
 
   RunResult finish() {
     RunResult r;
-    r.scenario = spec().name;
-    r.controller = opt.controller      ? opt.controller->name()
-                   : spec().controller ? spec().controller->plugin
-                                       : "open-loop";
-    r.seed = spec().seed;
+    r.scenario = model->name;
+    r.controller = opt.controller ? opt.controller->name() : model->controller_name;
+    r.seed = model->seed;
     r.sim_time_s = world ? world->time() : 0.0;
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
@@ -552,10 +509,9 @@ RunResult run(std::shared_ptr<const Model> model, const RunOptions& options,
     return sim->finish();
   } catch (const std::exception& e) {  // closing the telemetry or writing summary.json
     RunResult r;
-    r.scenario = sim->model().spec.name;
-    r.controller =
-        sim->model().spec.controller ? sim->model().spec.controller->plugin : "open-loop";
-    r.seed = sim->model().spec.seed;
+    r.scenario = sim->model().name;
+    r.controller = sim->model().controller_name;
+    r.seed = sim->model().seed;
     r.sim_time_s = sim->time();
     r.failed = true;
     r.failure_reason = e.what();

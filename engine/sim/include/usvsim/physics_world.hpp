@@ -116,11 +116,40 @@ struct PhysicsState {
   bool no_contact_points = true;  // no contact manifold point at save time: restore is exact
 };
 
+// What every PhysicsWorld of one vessel, water and harbour shares and that no step changes, built
+// once (compile() builds one per Model): the vessel, its hull model (strips, hydrostatics, the
+// roll radiation fit, the reflection drift's tables), the Bullet collision shape of the hull
+// and a box shape with its pose for each quay edge. Immutable after construction: worlds in
+// several threads, or in processes forked after it was built, share one.
+class PhysicsModel {
+ public:
+  // The hull uses vessel.hydrostatics as given (load_vessel computes them for `fluid`). Throws
+  // std::invalid_argument for unusable parameters, hydrostatics not computed, inertia not
+  // positive or a quay polygon of fewer than 3 vertices.
+  PhysicsModel(const hydro::VesselParams& vessel, const hydro::FluidProperties& fluid,
+               const QuayList& quays);
+  ~PhysicsModel();
+  PhysicsModel(const PhysicsModel&) = delete;
+  PhysicsModel& operator=(const PhysicsModel&) = delete;
+
+  [[nodiscard]] const hydro::VesselParams& vessel() const;
+  [[nodiscard]] const hydro::HullModel& hull() const;
+  [[nodiscard]] const hydro::FluidProperties& fluid() const;
+
+ private:
+  friend class PhysicsWorld;
+  struct Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
 class PhysicsWorld {
  public:
-  // The hull uses vessel.hydrostatics as given (load_vessel computes them for the fluid that
-  // env.fluid must then be). Throws std::invalid_argument for dt outside (0, 0.1], unusable
-  // parameters or hydrostatics not computed.
+  // A world of a compiled PhysicsModel (shared, kept alive by the world); env.fluid must be the
+  // model's. Throws std::invalid_argument for dt outside (0, 0.1].
+  PhysicsWorld(std::shared_ptr<const PhysicsModel> model, const EnvironmentModels& env, double dt,
+               const InitialPose& pose = {});
+  // The same with a PhysicsModel of its own, built from vessel, env.fluid and quays (see
+  // PhysicsModel for what it throws).
   PhysicsWorld(const hydro::VesselParams& vessel, const EnvironmentModels& env,
                const QuayList& quays, double dt, const InitialPose& pose = {});
   ~PhysicsWorld();
@@ -153,8 +182,8 @@ class PhysicsWorld {
   [[nodiscard]] const hydro::HullModel& hull() const;
   [[nodiscard]] const hydro::HullDiagnostics& hull_diagnostics() const;  // of the last step
   [[nodiscard]] const hydro::Wrench& applied_wrench() const;  // last scaled wrench (CG, B)
-  // The force terms of the step (engine/sim/src/force_terms.hpp), in the order of their sum, and each
-  // one's wrench of the last step (about the CG, in B, before the added-mass scaling).
+  // The force terms of the step (engine/sim/src/force_terms.hpp), in the order of their sum, and
+  // each one's wrench of the last step (about the CG, in B, before the added-mass scaling).
   [[nodiscard]] static std::span<const std::string_view> force_term_names();
   [[nodiscard]] const hydro::Wrench& force_term(size_t i) const;
 
