@@ -52,16 +52,14 @@ using usvsim::ConfigError;
   throw py::error_already_set();
 }
 
-// A loaded scenario and its compiled model (compiled once per seed asked for).
+// A loaded scenario and its compiled model (reseeded for each other seed asked for).
 struct Scenario {
   usvsim::ScenarioSpec spec;
   std::shared_ptr<const usvsim::Model> model;  // compiled with spec.seed
 
   std::shared_ptr<const usvsim::Model> model_for(uint64_t seed) const {
     if (seed == spec.seed) return model;
-    usvsim::ScenarioSpec s = spec;
-    s.seed = seed;  // the waves are sampled from the seed at compile time
-    return usvsim::compile(s);
+    return usvsim::reseed(*model, seed);  // the waves of that seed; the rest shared
   }
 };
 

@@ -41,47 +41,42 @@ struct Simulation::Impl {
   std::shared_ptr<const Model> model;
   RunOptions opt;
   hydro::CurrentModel current;
-  hydro::WindModel wind;
+  SimValues live;  // the run's values (sim_state.hpp): state() and restore() copy them whole
   std::unique_ptr<PhysicsWorld> world;
   std::unique_ptr<GuidanceLaw> guidance;
-  std::unique_ptr<PathTracker> truth_tracker;  // XTE of the TRUE position, for the metrics
-  std::shared_ptr<Controller> controller;      // the plugin, or RunOptions::controller
-  std::unique_ptr<Allocator> allocator;
-  SensorModel sensors;
-  MetricsAccumulator metrics;
+  std::shared_ptr<Controller> controller;  // the plugin, or RunOptions::controller
   TelemetryWriter telemetry;
   usvsim_controller_input in{};
-  uint32_t in_flags_model = 0u;  // USVSIM_IN_MODEL when the asset has a 3-DOF model
   std::vector<double> row;
   double duration = 0.0, dt = 0.01;
   int64_t ctrl_every = 5, tel_every = 5;
-  bool mixes_forces = false;  // allocation.mixer is paper or exact
-  bool closed_loop = false;   // a controller (plugin or RunOptions::controller) runs
-  bool tel_thrusters = true, tel_control = true, tel_env = true;
-  bool tel_forces = false;  // only when output.channels names `forces` (not part of `all`)
-  SimLoopState loop;        // the step loop's values (sim_state.hpp)
+  bool closed_loop = false;  // a controller (plugin or RunOptions::controller) runs
+  bool tel_control = true;   // control columns: asked for, and a closed-loop run
   std::chrono::steady_clock::time_point wall0;
-  CapsizeMonitor capsize;
+  std::array<bool, USVSIM_MAX_THRUSTERS> sat_buf{};
+  std::array<double, USVSIM_MAX_THRUSTERS> thrust_buf{};
 
   Impl(std::shared_ptr<const Model> m, const RunOptions& o)
       : model(std::move(m)),
         opt(o),
         current(model->current),
-        wind(model->wind, hydro::stream_seed(model->seed, "gusts")),
-        sensors(model->sensors, hydro::stream_seed(model->seed, "sensors"),
-                model->timing.controller_period),
-        metrics(model->vessel.thrusters.size()),
-        capsize(model->vessel.capsize) {
+        live{.loop = {},
+             .wind = hydro::WindModel(model->wind, hydro::stream_seed(model->seed, "gusts")),
+             .sensors = SensorModel(model->sensors, hydro::stream_seed(model->seed, "sensors"),
+                                    model->timing.controller_period),
+             .metrics = MetricsAccumulator(model->vessel.thrusters.size()),
+             .capsize = CapsizeMonitor(model->vessel.capsize),
+             .allocator = std::nullopt,
+             .truth_tracker = std::nullopt} {
     wall0 = std::chrono::steady_clock::now();
     dt = model->timing.dt;
     duration = opt.duration.value_or(model->timing.duration);
     ctrl_every = model->timing.controller_every;
     tel_every = model->timing.telemetry_every;
     const size_t n_thr = model->vessel.thrusters.size();
-    loop.cmd.assign(n_thr, 0.0);
-    loop.snap.thrust_cmd.assign(n_thr, 0.0);
-    loop.snap.thrust.assign(n_thr, 0.0);
-    tel_thrusters = model->channels.thrusters;
+    live.loop.cmd.assign(n_thr, 0.0);
+    live.loop.snap.thrust_cmd.assign(n_thr, 0.0);
+    live.loop.snap.thrust.assign(n_thr, 0.0);
     closed_loop = model->controller.has_value() || opt.controller != nullptr;
     if (opt.controller && (!model->route || model->thrust_program)) {
       throw std::invalid_argument(
@@ -89,13 +84,11 @@ struct Simulation::Impl {
           "thrust_program");
     }
     tel_control = model->channels.control && closed_loop;
-    tel_env = model->channels.environment;
-    tel_forces = model->channels.forces;
 
     EnvironmentModels env;
     env.waves = &model->waves;
     env.current = &current;
-    env.wind = &wind;
+    env.wind = &live.wind;
     env.fluid = model->fluid;
     InitialPose pose;
     pose.x_N = model->start.x;
@@ -105,8 +98,8 @@ struct Simulation::Impl {
     world = std::make_unique<PhysicsWorld>(model->physics, env, dt, pose);
 
     if (model->route) {
-      truth_tracker = std::make_unique<PathTracker>(model->route->path, model->guidance.tracker);
-      loop.snap.has_path = true;
+      live.truth_tracker.emplace(model->route->path, model->guidance.tracker);
+      live.loop.snap.has_path = true;
     }
     if (closed_loop) {
       guidance = make_guidance(model->route->path, model->mission_speed, model->guidance);
@@ -121,14 +114,11 @@ struct Simulation::Impl {
       // compensates a plugin's direct thruster commands.
       const bool mixes = model->mixing.has_value();
       if (n_thr == 3 && (mixes || model->delay.enabled)) {
-        allocator = std::make_unique<Allocator>(model->mixing.value_or(MixerKind::Paper),
-                                                model->mixer, model->exact_mixer, model->delay,
-                                                model->timing.controller_period);
+        live.allocator.emplace(model->mixing.value_or(MixerKind::Paper), model->mixer,
+                               model->exact_mixer, model->delay, model->timing.controller_period);
       }
-      mixes_forces = mixes;
       in.vessel = model->controller_constants.vessel;
       in.model = model->controller_constants.model;
-      in_flags_model = model->controller_constants.input_flags;
       in.struct_size = sizeof(usvsim_controller_input);
       in.period = model->timing.controller_period;
     }
@@ -140,19 +130,19 @@ struct Simulation::Impl {
   }
 
   void fail(const std::string& why) {
-    loop.failed = true;
-    loop.done = true;
-    loop.reason = why;
+    live.loop.failed = true;
+    live.loop.done = true;
+    live.loop.reason = why;
   }
 
   // Controller tick: sensors -> guidance -> plugin -> allocation -> thruster commands.
   void control(const BodyTelemetry& b, double t) {
     if (model->thrust_program) {
-      thrust_program_at(*model->thrust_program, t, loop.cmd);
+      thrust_program_at(*model->thrust_program, t, live.loop.cmd);
       return;
     }
     PlanarState truth{b.x, b.y, b.yaw, b.u, b.v, b.r};
-    const PlanarState meas = sensors.measure(truth);
+    const PlanarState meas = live.sensors.measure(truth);
     GuidanceInput gi;
     gi.x_N = meas.x_N;
     gi.y_N = meas.y_N;
@@ -160,9 +150,9 @@ struct Simulation::Impl {
     const double c = std::cos(meas.psi), s = std::sin(meas.psi);
     gi.v_N = c * meas.u - s * meas.v;
     gi.v_E = s * meas.u + c * meas.v;
-    gi.dt = loop.tick == 0 ? 0.0 : model->timing.controller_period;  // s since the last update
+    gi.dt = live.loop.tick == 0 ? 0.0 : model->timing.controller_period;  // s since the last update
     const GuidanceOutput& g = guidance->update(gi);
-    in.step_index = static_cast<uint32_t>(loop.tick / ctrl_every);
+    in.step_index = static_cast<uint32_t>(live.loop.tick / ctrl_every);
     in.t = t;
     in.x_N = meas.x_N;
     in.y_N = meas.y_N;
@@ -180,7 +170,7 @@ struct Simulation::Impl {
     in.path_length = model->route->path.length();
     // ABI 1.1: what the thrusters deliver now (after mixer, compensator, saturation and lag).
     const auto& bank = world->thrusters();
-    const size_t n_real = std::min<size_t>(loop.cmd.size(), USVSIM_MAX_THRUSTERS);
+    const size_t n_real = std::min<size_t>(live.loop.cmd.size(), USVSIM_MAX_THRUSTERS);
     for (size_t i = 0; i < n_real; ++i) in.thrust_realised[i] = bank.thrust(i);
     const auto w =
         recompose_exact(model->thruster_axes, std::span<const double>(in.thrust_realised, n_real));
@@ -188,33 +178,33 @@ struct Simulation::Impl {
     in.fx_realised = w[0];
     in.fy_realised = w[1];
     in.mz_realised = w[2];
-    in.input_flags = USVSIM_IN_REALISED | in_flags_model;
-    controller->step(in, loop.out);  // throws PluginError on error or non-finite output
-    if (loop.diag_names.empty() && loop.out.n_diagnostics > 0) {
-      for (uint32_t i = 0; i < loop.out.n_diagnostics && i < USVSIM_MAX_DIAGNOSTICS; ++i) {
-        loop.diag_names.emplace_back(loop.out.diag[i].name);
+    in.input_flags = USVSIM_IN_REALISED | model->controller_constants.input_flags;
+    controller->step(in, live.loop.out);  // throws PluginError on error or non-finite output
+    if (live.loop.diag_names.empty() && live.loop.out.n_diagnostics > 0) {
+      for (uint32_t i = 0; i < live.loop.out.n_diagnostics && i < USVSIM_MAX_DIAGNOSTICS; ++i) {
+        live.loop.diag_names.emplace_back(live.loop.out.diag[i].name);
       }
     }
-    loop.snap.psi_ref = g.psi_ref;
-    loop.snap.u_ref = g.u_ref;
-    if (loop.out.flags & USVSIM_OUT_THRUSTERS) {
+    live.loop.snap.psi_ref = g.psi_ref;
+    live.loop.snap.u_ref = g.u_ref;
+    if (live.loop.out.flags & USVSIM_OUT_THRUSTERS) {
       std::array<double, 3> th{};
-      for (size_t i = 0; i < loop.cmd.size(); ++i) {
-        loop.cmd[i] = i < loop.out.n_thrusters ? loop.out.thrust[i] : 0.0;
-        if (i < 3) th[i] = loop.cmd[i];
+      for (size_t i = 0; i < live.loop.cmd.size(); ++i) {
+        live.loop.cmd[i] = i < live.loop.out.n_thrusters ? live.loop.out.thrust[i] : 0.0;
+        if (i < 3) th[i] = live.loop.cmd[i];
       }
-      if (allocator && loop.cmd.size() == 3) {
-        const auto comp = allocator->compensate(th);
-        for (size_t i = 0; i < 3; ++i) loop.cmd[i] = comp[i];
+      if (live.allocator && live.loop.cmd.size() == 3) {
+        const auto comp = live.allocator->compensate(th);
+        for (size_t i = 0; i < 3; ++i) live.loop.cmd[i] = comp[i];
       }
-      loop.fx = loop.fy = loop.mz = 0.0;
+      live.loop.fx = live.loop.fy = live.loop.mz = 0.0;
     } else {
-      loop.fx = loop.out.fx;
-      loop.fy = loop.out.fy;
-      loop.mz = loop.out.mz;
-      if (allocator && mixes_forces) {
-        const auto th = allocator->allocate(loop.fx, loop.fy, loop.mz);
-        for (size_t i = 0; i < 3 && i < loop.cmd.size(); ++i) loop.cmd[i] = th[i];
+      live.loop.fx = live.loop.out.fx;
+      live.loop.fy = live.loop.out.fy;
+      live.loop.mz = live.loop.out.mz;
+      if (live.allocator && model->mixing) {
+        const auto th = live.allocator->allocate(live.loop.fx, live.loop.fy, live.loop.mz);
+        for (size_t i = 0; i < 3 && i < live.loop.cmd.size(); ++i) live.loop.cmd[i] = th[i];
       }
     }
   }
@@ -240,12 +230,12 @@ struct Simulation::Impl {
                                   {"r[rad/s]", b.r}}) {
       col(name, v);
     }
-    const size_t n = loop.cmd.size();
+    const size_t n = live.loop.cmd.size();
     const auto& vt = model->vessel.thrusters;
-    if (tel_thrusters) {
+    if (model->channels.thrusters) {
       const auto& th = world->thrusters();
       for (size_t i = 0; i < n; ++i)
-        col([&] { return "thrust_cmd_" + vt[i].name + "[N]"; }, loop.cmd[i]);
+        col([&] { return "thrust_cmd_" + vt[i].name + "[N]"; }, live.loop.cmd[i]);
       for (size_t i = 0; i < n; ++i)
         col([&] { return "thrust_" + vt[i].name + "[N]"; }, th.thrust(i));
       for (size_t i = 0; i < n; ++i)
@@ -254,29 +244,29 @@ struct Simulation::Impl {
       col("total_charge[Ah]", th.charge_used().total_Ah);  // + hotel load (summary: total_Ah)
     }
     if (tel_control) {
-      col("xte[m]", loop.snap.xte);
-      col("along_track[m]", loop.snap.along_track);
-      col("psi_ref[rad]", loop.snap.psi_ref);
-      col("u_ref[m/s]", loop.snap.u_ref);
-      col("fx_cmd[N]", loop.fx);
-      col("fy_cmd[N]", loop.fy);
-      col("mz_cmd[N m]", loop.mz);
-      for (size_t i = 0; i < loop.diag_names.size(); ++i) {
-        col([&] { return loop.diag_names[i] + "[-]"; },
-            i < loop.out.n_diagnostics ? loop.out.diag[i].value : 0.0);
+      col("xte[m]", live.loop.snap.xte);
+      col("along_track[m]", live.loop.snap.along_track);
+      col("psi_ref[rad]", live.loop.snap.psi_ref);
+      col("u_ref[m/s]", live.loop.snap.u_ref);
+      col("fx_cmd[N]", live.loop.fx);
+      col("fy_cmd[N]", live.loop.fy);
+      col("mz_cmd[N m]", live.loop.mz);
+      for (size_t i = 0; i < live.loop.diag_names.size(); ++i) {
+        col([&] { return live.loop.diag_names[i] + "[-]"; },
+            i < live.loop.out.n_diagnostics ? live.loop.out.diag[i].value : 0.0);
       }
     }
-    if (tel_env) {
+    if (model->channels.environment) {
       col("wave_eta[m]",
           model->waves.empty() ? 0.0 : model->waves.elevation(b.x, b.y, world->time()));
       const Eigen::Vector3d c = current.velocity_N(0.0);
-      const Eigen::Vector3d w = wind.velocity_N();
+      const Eigen::Vector3d w = live.wind.velocity_N();
       col("current_N[m/s]", c.x() + 0.0);  // + 0.0: no "-0" in the CSV
       col("current_E[m/s]", c.y() + 0.0);
       col("wind_N[m/s]", w.x() + 0.0);
       col("wind_E[m/s]", w.y() + 0.0);
     }
-    if (tel_forces) {  // each force term's wrench about the CG in B (force_terms.hpp)
+    if (model->channels.forces) {  // each force term's wrench about the CG in B (force_terms.hpp)
       const auto terms = PhysicsWorld::force_term_names();
       for (size_t i = 0; i < terms.size(); ++i) {
         const hydro::Wrench& f = world->force_term(i);
@@ -323,66 +313,68 @@ struct Simulation::Impl {
   }
 
   void update_snapshot(const BodyTelemetry& b) {
-    loop.snap.t = world->time();
-    loop.snap.x = b.x, loop.snap.y = b.y, loop.snap.z = b.z;
-    loop.snap.roll = b.roll, loop.snap.pitch = b.pitch, loop.snap.yaw = b.yaw;
-    loop.snap.u = b.u, loop.snap.v = b.v, loop.snap.w = b.w, loop.snap.p = b.p, loop.snap.q = b.q,
-    loop.snap.r = b.r;
+    Snapshot& sn = live.loop.snap;
+    sn.t = world->time();
+    sn.x = b.x, sn.y = b.y, sn.z = b.z;
+    sn.roll = b.roll, sn.pitch = b.pitch, sn.yaw = b.yaw;
+    sn.u = b.u, sn.v = b.v, sn.w = b.w, sn.p = b.p, sn.q = b.q, sn.r = b.r;
     const auto& th = world->thrusters();
-    for (size_t i = 0; i < loop.cmd.size(); ++i) {
-      loop.snap.thrust_cmd[i] = loop.cmd[i];
-      loop.snap.thrust[i] = th.thrust(i);
+    for (size_t i = 0; i < live.loop.cmd.size(); ++i) {
+      sn.thrust_cmd[i] = live.loop.cmd[i];
+      sn.thrust[i] = th.thrust(i);
     }
-    loop.snap.motor_Ah = th.charge_used().motor_Ah;
-    loop.snap.total_Ah = th.charge_used().total_Ah;
+    sn.motor_Ah = th.charge_used().motor_Ah;
+    sn.total_Ah = th.charge_used().total_Ah;
   }
 
   void step() {
-    if (loop.done) return;
+    if (live.loop.done) return;
     try {
       const double t = world->time();
       BodyTelemetry b = body_of(*world);
-      if (loop.tick % ctrl_every == 0) {
+      if (live.loop.tick % ctrl_every == 0) {
         control(b, t);
-        world->set_thruster_commands(loop.cmd);
+        world->set_thruster_commands(live.loop.cmd);
       }
-      if (loop.tick == 0) {
+      if (live.loop.tick == 0) {
         update_snapshot(b);
         write_row(b);
       }
       world->step();
-      if (loop.tick % ctrl_every == ctrl_every - 1) wind.step(dt * static_cast<double>(ctrl_every));
-      ++loop.tick;
+      if (live.loop.tick % ctrl_every == ctrl_every - 1)
+        live.wind.step(dt * static_cast<double>(ctrl_every));
+      ++live.loop.tick;
       b = body_of(*world);
       // Metrics on the true state.
       bool on_path = false;
-      if (truth_tracker) {
-        const TrackPoint& tp = truth_tracker->update(b.x, b.y);
-        loop.snap.xte = tp.xte;
-        loop.snap.along_track = tp.s;
+      if (live.truth_tracker) {
+        const TrackPoint& tp = live.truth_tracker->update(b.x, b.y);
+        live.loop.snap.xte = tp.xte;
+        live.loop.snap.along_track = tp.s;
         on_path = tp.s >= 0.0 && !tp.finished;
-        if (tp.finished && !loop.completed && closed_loop) {
-          loop.completed = true;
-          loop.completion_time = world->time();
-          if (model->timing.stop_at_path_end) loop.done = true;
+        if (tp.finished && !live.loop.completed && closed_loop) {
+          live.loop.completed = true;
+          live.loop.completion_time = world->time();
+          if (model->timing.stop_at_path_end) live.loop.done = true;
         }
       }
       const auto& th = world->thrusters();
-      const size_t n = std::min(loop.cmd.size(), sat_buf.size());
+      const size_t n = std::min(live.loop.cmd.size(), sat_buf.size());
       for (size_t i = 0; i < n; ++i) {
         sat_buf[i] = th.saturated(i);
         thrust_buf[i] = th.thrust(i);
       }
-      metrics.add(dt, loop.snap.xte, on_path, std::span<const double>(thrust_buf.data(), n),
-                  std::span<const bool>(sat_buf.data(), n));
+      live.metrics.add(dt, live.loop.snap.xte, on_path,
+                       std::span<const double>(thrust_buf.data(), n),
+                       std::span<const bool>(sat_buf.data(), n));
       update_snapshot(b);
-      if (auto why = capsize.update(world->time(), b.roll, b.pitch)) fail(*why);
-      if (loop.tick % tel_every == 0 || loop.done) write_row(b);
+      if (auto why = live.capsize.update(world->time(), b.roll, b.pitch)) fail(*why);
+      if (live.loop.tick % tel_every == 0 || live.loop.done) write_row(b);
       if (world->time() >= duration - 0.5 * dt) {
-        loop.done = true;
+        live.loop.done = true;
         if (model->thrust_program) {
-          loop.completed = true;
-          loop.completion_time = world->time();
+          live.loop.completed = true;
+          live.loop.completion_time = world->time();
         }
       }
     } catch (const PluginError& e) {
@@ -395,20 +387,13 @@ struct Simulation::Impl {
   }
 
   SimState save() const {
-    SimState s{
-        .model = model.get(),
-        .loop = loop,
-        .physics = world->save(),
-        .wind = wind,
-        .sensors = sensors,
-        .metrics = metrics,
-        .capsize = capsize,
-        .allocator = allocator ? std::optional<Allocator>(*allocator) : std::nullopt,
-        .truth_tracker = truth_tracker ? std::optional<PathTracker>(*truth_tracker) : std::nullopt,
-        .guidance = guidance ? guidance->clone() : nullptr,
-        .controller = controller ? controller->save_state() : nullptr,
-        .controller_saved = true,
-        .controller_name = controller ? controller->name() : std::string()};
+    SimState s{.model = model.get(),
+               .values = live,
+               .physics = world->save(),
+               .guidance = guidance ? guidance->clone() : nullptr,
+               .controller = controller ? controller->save_state() : nullptr,
+               .controller_saved = true,
+               .controller_name = controller ? controller->name() : std::string()};
     s.controller_saved = !controller || s.controller != nullptr;
     return s;
   }
@@ -421,7 +406,7 @@ struct Simulation::Impl {
     }
     if (static_cast<bool>(controller) != !s.controller_name.empty() ||
         (controller && controller->name() != s.controller_name) ||
-        static_cast<bool>(allocator) != s.allocator.has_value() ||
+        live.allocator.has_value() != s.values.allocator.has_value() ||
         static_cast<bool>(guidance) != static_cast<bool>(s.guidance)) {
       throw std::invalid_argument(
           "Simulation::restore: the state was saved from a run with another controller (" +
@@ -437,18 +422,9 @@ struct Simulation::Impl {
       controller->load_state(*s.controller);
     }
     world->restore(s.physics);
-    loop = s.loop;
-    wind = s.wind;
-    sensors = s.sensors;
-    metrics = s.metrics;
-    capsize = s.capsize;
-    if (allocator) *allocator = *s.allocator;
-    if (truth_tracker) *truth_tracker = *s.truth_tracker;
+    live = s.values;
     if (guidance) guidance = s.guidance->clone();
   }
-
-  std::array<bool, USVSIM_MAX_THRUSTERS> sat_buf{};
-  std::array<double, USVSIM_MAX_THRUSTERS> thrust_buf{};
 
   RunResult finish() {
     RunResult r;
@@ -458,12 +434,13 @@ struct Simulation::Impl {
     r.sim_time_s = world ? world->time() : 0.0;
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
-    r.completed = loop.completed && !loop.failed;
-    r.failed = loop.failed;
-    r.failure_reason = loop.reason;
-    if (!loop.completed) loop.completion_time = r.sim_time_s;
-    r.metrics = metrics.result(loop.completion_time, world ? world->collisions() : 0, r.completed,
-                               world ? world->thrusters().charge_used() : hydro::ChargeUsed{});
+    r.completed = live.loop.completed && !live.loop.failed;
+    r.failed = live.loop.failed;
+    r.failure_reason = live.loop.reason;
+    if (!live.loop.completed) live.loop.completion_time = r.sim_time_s;
+    r.metrics =
+        live.metrics.result(live.loop.completion_time, world ? world->collisions() : 0, r.completed,
+                            world ? world->thrusters().charge_used() : hydro::ChargeUsed{});
     telemetry.close();
     if (!opt.out_dir.empty()) write_summary_json(r, opt.out_dir / "summary.json");
     return r;
@@ -475,11 +452,11 @@ Simulation::Simulation(std::shared_ptr<const Model> model, const RunOptions& opt
 Simulation::~Simulation() = default;
 void Simulation::step() { impl_->step(); }
 void Simulation::advance_to(double t) {
-  while (!impl_->loop.done && impl_->world->time() < t - 0.5 * impl_->dt) impl_->step();
+  while (!impl_->live.loop.done && impl_->world->time() < t - 0.5 * impl_->dt) impl_->step();
 }
-bool Simulation::done() const { return impl_->loop.done; }
+bool Simulation::done() const { return impl_->live.loop.done; }
 double Simulation::time() const { return impl_->world->time(); }
-const Snapshot& Simulation::snapshot() const { return impl_->loop.snap; }
+const Snapshot& Simulation::snapshot() const { return impl_->live.loop.snap; }
 const Model& Simulation::model() const { return *impl_->model; }
 const hydro::WaveField& Simulation::waves() const { return impl_->model->waves; }
 const Path* Simulation::path() const {

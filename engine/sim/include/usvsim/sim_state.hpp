@@ -14,6 +14,11 @@
 // true position, the metrics accumulators, the capsize timer and the step loop's own values
 // (tick, time, the last commands and controller output, the snapshot, the failure state).
 //
+// A Simulation's mutable members are these and nothing else: its live SimValues (state() and
+// restore() copy them whole), the Bullet world, the guidance law and the controller (each copied
+// by its own mechanism: PhysicsWorld::save/restore, GuidanceLaw::clone, the controller's
+// save_state/load_state).
+//
 // What is not: the Model (immutable and shared: restore() refuses a state of another Model
 // object), the telemetry file and summary (outputs: a restored Simulation writes its own from
 // the restore on), the wall clock, and Bullet's contact manifolds (see PhysicsState: a restore
@@ -51,16 +56,24 @@ struct SimLoopState {
   Snapshot snap;
 };
 
-struct SimState {
-  const Model* model = nullptr;  // the Model it belongs to (restore() checks it)
+// The values of a run that copy as values: the Simulation keeps its live ones in one of these,
+// so that state() and restore() copy it whole.
+struct SimValues {
   SimLoopState loop;
-  PhysicsState physics;
   hydro::WindModel wind;  // gust state and its random stream
   SensorModel sensors;    // noise stream and wave filter
   MetricsAccumulator metrics;
   CapsizeMonitor capsize;
-  std::optional<Allocator> allocator;           // its delay compensator's state
-  std::optional<PathTracker> truth_tracker;     // XTE of the true position
+  std::optional<Allocator> allocator;        // the mixer and its delay compensator's state
+  std::optional<PathTracker> truth_tracker;  // XTE of the true position
+};
+
+// The whole state: the values, and the three parts with copy mechanisms of their own (Bullet's
+// body, the polymorphic guidance law, the controller behind its ABI).
+struct SimState {
+  const Model* model = nullptr;  // the Model it belongs to (restore() checks it)
+  SimValues values;
+  PhysicsState physics;
   std::shared_ptr<const GuidanceLaw> guidance;  // an immutable copy; restore() clones it
   // The controller's state (immutable; restore() copies from it); null for open-loop runs and
   // for a controller that cannot copy its state (`controller_saved` false: restore() refuses).
