@@ -153,6 +153,9 @@ TEST_F(Compile, TheModelHoldsTheRunSettings) {
   EXPECT_GE(m->timing.telemetry_every, 1);
   ASSERT_NE(m->physics, nullptr);
   EXPECT_EQ(m->physics->hull().mass(), m->vessel.mass);
+  ASSERT_TRUE(m->controller.has_value());
+  EXPECT_EQ(m->controller->library.filename(), "usvsim_controller_adrc.so");  // found once
+  EXPECT_TRUE(fs::is_regular_file(m->controller->library));
 }
 
 TEST_F(Compile, ExplicitInitialPoseOverridesThePathStart) {

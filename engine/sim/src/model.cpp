@@ -97,9 +97,9 @@ void compile_allocation(const ScenarioSpec& spec, Model& model) {
 
 // What the vessel's thruster count must match: the ABI, the mixer, the thrust program; and the
 // controller plugin must exist.
-void check_thrusters_and_plugin(const ScenarioSpec& spec, const Model& model,
+void check_thrusters_and_plugin(const ScenarioSpec& spec, Model& model,
                                 std::vector<Diagnostic>& diags, const Diagnostic& top) {
-  const Model* m = &model;
+  Model* m = &model;
   const size_t n_thr = m->vessel.thrusters.size();
   if (n_thr > USVSIM_MAX_THRUSTERS) {
     diags.push_back(at(top, "vessel " + spec.vessel.string() + " has " + std::to_string(n_thr) +
@@ -116,7 +116,7 @@ void check_thrusters_and_plugin(const ScenarioSpec& spec, const Model& model,
                              " (use mixer: none with a plugin that returns thrusts)"));
     }
     try {
-      (void)find_plugin(spec.controller->plugin);
+      m->controller->library = find_plugin(spec.controller->plugin);
     } catch (const std::exception& e) {
       diags.push_back(at(spec.controller->where, std::string("controller.plugin: ") + e.what()));
     }
@@ -162,7 +162,7 @@ void compile_run(const ScenarioSpec& spec, Model& m) {
   m.fluid = fluid_properties(spec.environment);
   m.sensors = spec.sensors;
   if (spec.controller)
-    m.controller = PluginController{spec.controller->plugin, spec.controller->config_yaml};
+    m.controller = PluginController{spec.controller->plugin, spec.controller->config_yaml, {}};
   m.thrust_program = spec.thrust_program;
   m.render = spec.render;
 }

@@ -106,8 +106,8 @@ struct Simulation::Impl {
       if (opt.controller) {
         controller = opt.controller;
       } else {
-        controller =
-            ControllerPlugin::load(model->controller->plugin, model->controller->config_yaml);
+        controller = ControllerPlugin::load(model->controller->library.string(),
+                                            model->controller->config_yaml);
       }
       controller->reset(hydro::stream_seed(model->seed, "controller"));
       // One allocator: the chosen mixer and the compensator; with mixer: none it only

@@ -48,6 +48,9 @@ struct TelemetryChannels {
 struct PluginController {
   std::string plugin;       // plugin name (usvsim_controller_NAME.so) or a path
   std::string config_yaml;  // the scenario's controller.config as YAML text
+  // The library file compile() found for it (find_plugin): a run opens this file, in its own
+  // process, so that a library that crashes while loading takes only its run with it.
+  std::filesystem::path library;
 };
 
 // The constant part of every controller input (controller_abi.h): the vessel constants and,
