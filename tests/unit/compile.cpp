@@ -148,8 +148,7 @@ TEST_F(Compile, TheModelHoldsTheRunSettings) {
   const auto m = paper("calm.yaml");
   EXPECT_EQ(m->name, "calm");
   EXPECT_EQ(m->controller_name, "adrc");  // base.yaml defaults to controllers/adrc.yaml
-  EXPECT_EQ(m->timing.controller_every,
-            std::llround(m->timing.controller_period / m->timing.dt));
+  EXPECT_EQ(m->timing.controller_every, std::llround(m->timing.controller_period / m->timing.dt));
   EXPECT_GE(m->timing.telemetry_every, 1);
   ASSERT_NE(m->physics, nullptr);
   EXPECT_EQ(m->physics->hull().mass(), m->vessel.mass);
