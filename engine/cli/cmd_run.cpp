@@ -49,8 +49,9 @@ usvsim::cli::CommandRegistrar reg{
             !check_not_empty("run", "--out", a->out))
           return 2;
         std::shared_ptr<const usvsim::Model> model;
+        usvsim::ScenarioSpec spec;
         try {
-          auto spec = usvsim::load_scenario(a->scenario);
+          spec = usvsim::load_scenario(a->scenario);
           if (a->seed >= 0) spec.seed = static_cast<uint64_t>(a->seed);
           if (has_duration) spec.simulation.duration = a->duration;
           model = usvsim::compile(spec);
@@ -63,7 +64,7 @@ usvsim::cli::CommandRegistrar reg{
         // A plugin that is missing or refuses its config is bad input, as in validate; one that
         // crashes or hangs while loading is left to the run (a failed run with its summary).
         std::vector<usvsim::Diagnostic> diags;
-        usvsim::cli::check_plugin(model->spec, diags, false,
+        usvsim::cli::check_plugin(spec, diags, false,
                                   a->timeout > 0.0 ? std::min(a->timeout, 30.0) : 30.0);
         if (usvsim::isolation_interrupted()) return 130;
         if (!diags.empty()) {
