@@ -3,16 +3,24 @@
 // false when the value is refused; the command then exits 2 (bad input).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace usvsim::cli {
 
+// The longest simulated time a run may cover: the bound of a scenario's simulation.duration.
+inline constexpr double kMaxSimulatedSeconds = 86400.0;
+
+// A simulated duration (--duration of run, bench and render, --video-duration): in
+// (0, kMaxSimulatedSeconds], as simulation.duration is.
 inline bool check_seconds_positive(const char* cmd, const char* opt, double v) {
-  if (std::isfinite(v) && v > 0.0) return true;
-  std::fprintf(stderr, "%s: %s must be a finite number of seconds > 0 (got %g)\n", cmd, opt, v);
+  if (std::isfinite(v) && v > 0.0 && v <= kMaxSimulatedSeconds) return true;
+  std::fprintf(stderr, "%s: %s must be a finite number of seconds in (0, %g] (got %g)\n", cmd, opt,
+               kMaxSimulatedSeconds, v);
   return false;
 }
 
@@ -56,6 +64,28 @@ inline bool check_seed(const char* cmd, int64_t v) {
   std::fprintf(stderr, "%s: --seed must be an integer >= 0 (got %lld)\n", cmd,
                static_cast<long long>(v));
   return false;
+}
+
+// The text of --seed, checked before CLI11 converts it (its conversion saturates an integer
+// beyond 2^63 - 1 and takes 1e23 through a float): decimal digits only, at most 2^63 - 1.
+// Attach with ->check(seed_text()); a refused value is a usage error (exit 2).
+inline CLI::Validator seed_text() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        constexpr auto kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+        std::uint64_t v = 0;
+        bool ok = !s.empty() && s.size() <= 19;
+        for (const char c : s) {
+          if (!ok) break;
+          if (c < '0' || c > '9')
+            ok = false;
+          else
+            v = 10 * v + static_cast<std::uint64_t>(c - '0');
+        }
+        if (ok && v <= kMax) return {};
+        return "must be an integer in [0, 9223372036854775807] (got '" + s + "')";
+      },
+      "INT in [0, 2^63-1]");
 }
 
 inline bool check_not_empty(const char* cmd, const char* opt, const std::string& v) {

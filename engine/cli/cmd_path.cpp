@@ -97,7 +97,7 @@ json segments_json(const usvsim::Path& path) {
     j["length"] = r6(s.length);
     j["s0"] = r6(s.s0);
     if (s.type != usvsim::SegmentType::Line) {
-      j["centre"] = json::array({r6(s.centre.x), r6(s.centre.y)});
+      j["centre"] = json::array({r6(s.centre_N.x()), r6(s.centre_N.y())});
       j["radius"] = r6(s.radius);
       j["angle_deg"] = r6(s.angle() * 180.0 / kPi);
     }
@@ -110,17 +110,16 @@ void add_map_json(json& out, const usvsim::HarbourMap& map, const usvsim::Path& 
   json quays = json::array();
   for (const auto& q : map.quays) {
     json v = json::array();
-    for (const auto& p : q.vertices) v.push_back(json::array({r6(p.x), r6(p.y)}));
+    for (const auto& p : q.vertices_N) v.push_back(json::array({r6(p.x()), r6(p.y())}));
     quays.push_back({{"name", q.name}, {"vertices", v}});
   }
   out["map"] = {{"name", map.name}, {"file", map.file.string()}, {"quays", quays}};
   if (!map.quays.empty()) {
-    const auto c = usvsim::min_clearance(path, map, 0.25);
+    const auto c = usvsim::min_clearance(path, map);
     out["clearance"] = {{"min_m", r6(c.min_distance)},
                         {"s", r6(c.s)},
-                        {"at", json::array({r6(c.where.x), r6(c.where.y)})},
-                        {"quay", map.quays[c.quay].name},
-                        {"sample_step_m", 0.25}};
+                        {"at", json::array({r6(c.where_N.x()), r6(c.where_N.y())})},
+                        {"quay", map.quays[c.quay].name}};
   }
 }
 
@@ -306,7 +305,7 @@ usvsim::Path route_doc(const Options& o, std::optional<usvsim::HarbourMap>& map,
   doc["radius"] = r6(rm.turning_radius);
   doc["radius_rule"] = rm.radius_rule;
   json wps = json::array();
-  for (const auto& w : rm.waypoints) wps.push_back(json::array({r6(w.x), r6(w.y)}));
+  for (const auto& w : rm.waypoints_N) wps.push_back(json::array({r6(w.x()), r6(w.y())}));
   doc["waypoints"] = wps;
   json corners = json::array();
   for (const auto& c : rp.corners) {

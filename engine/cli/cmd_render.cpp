@@ -48,6 +48,15 @@ bool parse_size(const std::string& s, int& w, int& h) {
          w > 0 && h > 0;
 }
 
+// --start and --duration together stay within the longest run a scenario may ask for.
+bool check_start_before_end(const RenderArgs& a) {
+  const double end = a.start + a.duration;
+  if (!(a.duration > 0.0) || end <= usvsim::cli::kMaxSimulatedSeconds) return true;
+  std::fprintf(stderr, "render: --start + --duration must be at most %g s (got %g s)\n",
+               usvsim::cli::kMaxSimulatedSeconds, end);
+  return false;
+}
+
 usvsim::cli::CommandRegistrar reg{
     "render", 70, [](CLI::App& app) -> usvsim::cli::RunFn {
       auto a = std::make_shared<RenderArgs>();
@@ -79,7 +88,8 @@ usvsim::cli::CommandRegistrar reg{
                       "the last 60 s, a minimap)")
           ->capture_default_str()
           ->check(CLI::IsMember({"none", "hud", "full"}));
-      sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)");
+      sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)")
+          ->check(usvsim::cli::seed_text());
       sub->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
       return [a, sub]() -> int {
         using namespace usvsim;
@@ -91,6 +101,7 @@ usvsim::cli::CommandRegistrar reg{
               !check_seconds_non_negative("render", "--start", a->start) ||
               (given("--duration") &&
                !check_seconds_positive("render", "--duration", a->duration)) ||
+              !check_start_before_end(*a) ||
               (given("--top-span") && !check_positive("render", "--top-span", a->top_span, "m")) ||
               !check_integer_in("render", "--msaa", a->msaa, 0, 16) ||
               (given("--seed") && !check_seed("render", a->seed)) ||
@@ -107,6 +118,14 @@ usvsim::cli::CommandRegistrar reg{
         std::shared_ptr<const Model> model;
         try {
           auto spec = load_scenario(a->scenario);
+          // The first frame must lie within the run (a later start would make an empty video).
+          if (a->duration <= 0.0 && !(a->start < spec.simulation.duration)) {
+            std::fprintf(stderr,
+                         "render: --start %g s is not before the end of the run (simulation."
+                         "duration = %g s in %s); give an earlier --start or a --duration\n",
+                         a->start, spec.simulation.duration, a->scenario.c_str());
+            return 2;
+          }
           if (a->seed >= 0) spec.seed = static_cast<uint64_t>(a->seed);
           // The run must reach the last frame: lengthen simulation.duration if asked for more.
           if (a->duration > 0.0)

@@ -31,7 +31,8 @@ usvsim::cli::CommandRegistrar reg{
       sub->add_option("SCENARIO", a->scenario, "scenario YAML file")->required();
       sub->add_option("--out,-o", a->out, "output folder for telemetry.csv and summary.json")
           ->capture_default_str();
-      sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)");
+      sub->add_option("--seed", a->seed, "override the scenario seed (>= 0)")
+          ->check(usvsim::cli::seed_text());
       sub->add_option("--duration", a->duration, "s, override simulation.duration");
       sub->add_option("--timeout", a->timeout,
                       "s of wall-clock time after which the run is stopped and failed (0: none)");

@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "usvsim/map.hpp"
+#include "usvsim/mission.hpp"
 #include "usvsim/scenario.hpp"
 #include "usvsim/vessel_asset.hpp"
 
@@ -48,7 +50,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::ofstream out(g_input, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  expect_config_error_only([] { (void)usvsim::load_scenario(g_input); });
+  expect_config_error_only([] {
+    // A scenario that loads goes on to its mission checks (map, path, exact quay clearance,
+    // start position), as compile() runs them: they report diagnostics, never throw.
+    const usvsim::ScenarioSpec spec = usvsim::load_scenario(g_input);
+    if (!spec.mission) return;
+    std::vector<usvsim::Diagnostic> diags;
+    const usvsim::ResolvedMission rm = usvsim::resolve_mission(*spec.mission, 2.5, diags);
+    if (rm.map) (void)usvsim::check_start_position(*rm.map, spec.initial, usvsim::Pose2N{});
+  });
   expect_config_error_only([] { (void)usvsim::load_suite(g_input); });
   expect_config_error_only([] { (void)usvsim::load_map(g_input); });
   expect_config_error_only([] { (void)usvsim::load_vessel(g_input); });

@@ -1,4 +1,4 @@
-// What the loader and the CLI refuse or report, as a user meets it (issue 13): a capsized
+// What the loader and the CLI refuse or report, as a user meets it: a capsized
 // vessel ends its run as failed (run and bench), validate checks the path's clearance from the
 // quays, `usvsim plugins` survives a library whose constructor crashes, the CLI range checks of
 // render, verify and path, CSV escaping of case names in results.csv and summary.csv.
@@ -155,18 +155,18 @@ TEST(QuayClearance, WaypointOnLandIsReportedAtTheWaypoint) {
   EXPECT_FALSE(fs::exists(dir / "o/telemetry.csv"));
 }
 
-TEST(QuayClearance, LegCrossingAQuayIsReportedWithItsFirstPoint) {
+TEST(QuayClearance, LegCrossingAQuayIsReportedWithItsCrossing) {
   const fs::path dir = tmp("quay_cross");
   // The leg along x = 140 from y = 300 to 420 runs through the north jetty (x 125..150,
-  // y 395..405); the first point closer than 2.5 m (the V2500's length_oa) is 2.5 m before it.
+  // y 395..405): the crossing is reported, where the path enters the jetty and how far along.
   const fs::path f = waypoint_scenario(dir, "cross",
                                        "    - [30, 40]\n    - [30, 300]\n    - [140, 300]\n"
                                        "    - [140, 420]\n");
   EXPECT_EQ(usvsim("validate " + f.string(), dir / "log.txt"), 2);
   const std::string log = slurp(dir / "log.txt");
-  EXPECT_THAT(log,
-              HasSubstr(f.string() + ":8:7: error: mission.waypoints: the path comes within "));
-  EXPECT_THAT(log, HasSubstr("m of quay north_jetty at (140.00, 392.5"));
+  EXPECT_THAT(log, HasSubstr(f.string() + ":8:7: error: mission.waypoints: the path crosses "
+                                          "quay north_jetty at (140.00, 395.00)"));
+  EXPECT_THAT(log, HasSubstr("458.27 m along the path"));
   EXPECT_THAT(log, HasSubstr("on the leg from waypoint 2 (140.00, 300.00) to waypoint 3 "
                              "(140.00, 420.00)"));
   EXPECT_THAT(log, HasSubstr("must keep 2.50 m from every quay"));
@@ -177,6 +177,43 @@ TEST(QuayClearance, LegCrossingAQuayIsReportedWithItsFirstPoint) {
                                        "  quay_clearance: 0\n");
   EXPECT_EQ(usvsim("validate " + g.string(), dir / "log.txt"), 2);
   EXPECT_THAT(slurp(dir / "log.txt"), HasSubstr("the path crosses quay north_jetty"));
+}
+
+// A quay thinner than any sampling step between two samples of the path (0.1 m, 0.03 m past a
+// whole metre of the leg) and a clearance below half such a step are still a crossing.
+TEST(QuayClearance, ALegThroughAThinQuayIsACrossing) {
+  const fs::path dir = tmp("quay_thin");
+  const fs::path map = dir / "thin_map.yaml";
+  std::ofstream(map) << "name: thin\nquays:\n  - name: wall\n"
+                        "    vertices: [[40.03, 100], [40.13, 100], [40.13, 200], [40.03, 200]]\n";
+  const fs::path f = dir / "thin.yaml";
+  std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()
+                   << "\nname: thin\nmission:\n  map: " << map.string()
+                   << "\n  route: ~\n  quay_clearance: 0.01\n  waypoints:\n    - [0, 150]\n"
+                      "    - [80, 150]\n";
+  EXPECT_EQ(usvsim("validate " + f.string(), dir / "log.txt"), 2);
+  EXPECT_THAT(slurp(dir / "log.txt"),
+              HasSubstr(f.string() + ":8:7: error: mission.waypoints: the path crosses quay "
+                                     "wall at (40.03, 150.00)"));
+}
+
+// A start position on land (`initial` in the south quay of the Derde Haven) is refused at the
+// key, by validate and run alike.
+TEST(QuayClearance, StartOnLandIsRefusedAtInitial) {
+  const fs::path dir = tmp("start_land");
+  const fs::path f = dir / "land.yaml";
+  std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()
+                   << "\nname: land\ninitial: {x: -20, y: 100}\n";
+  EXPECT_EQ(usvsim("validate " + f.string(), dir / "log.txt"), 2);
+  EXPECT_THAT(slurp(dir / "log.txt"),
+              HasSubstr(f.string() + ":3:14: error: initial: the start position (-20.00, 100.00) "
+                                     "is on land: inside quay south_quay"));
+  EXPECT_EQ(usvsim("run " + f.string() + " --out " + (dir / "o").string(), dir / "log2.txt"), 2);
+  EXPECT_FALSE(fs::exists(dir / "o/telemetry.csv"));
+  // In the water it runs (validate: ok).
+  std::ofstream(f) << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()
+                   << "\nname: water\ninitial: {x: 20, y: 100}\n";
+  EXPECT_EQ(usvsim("validate " + f.string(), dir / "log.txt"), 0) << slurp(dir / "log.txt");
 }
 
 TEST(QuayClearance, TheFilletedCornerIsChecked) {
@@ -269,6 +306,11 @@ TEST(CliRanges, RenderVerifyPathRefuseBadValues) {
     std::string args, message;
   };
   std::vector<Case> cases = {
+      {"run " + sc + " --seed 18446744073709551616 --out " + (dir / "o").string(),
+       "--seed: must be an integer in [0, 9223372036854775807] (got '18446744073709551616')"},
+      {"run " + sc + " --seed 1e23 --out " + (dir / "o").string(),
+       "--seed: must be an integer in [0, 9223372036854775807] (got '1e23')"},
+      {"run " + sc + " --seed 0x10 --out " + (dir / "o").string(), "--seed: must be an integer"},
       {"verify " + zz + " --out ''", "verify: --out must not be empty"},
       {"path --from 0,0,0 --to 10,0,0 --radius inf", "path: --radius must be a finite number"},
       {"path --from 0,0,0 --to 10,0,0 --radius -1", "path: --radius must be a finite number"},
@@ -285,16 +327,22 @@ TEST(CliRanges, RenderVerifyPathRefuseBadValues) {
     const std::vector<Case> render = {
         {"render " + sc + " --duration inf",
          "render: --duration must be a finite number of "
-         "seconds > 0 (got inf)"},
+         "seconds in (0, 86400] (got inf)"},
         {"render " + sc + " --duration -1", "render: --duration must be a finite number"},
         {"render " + sc + " --start nan",
          "render: --start must be a finite number of seconds >= 0"},
         {"render " + sc + " --fps 0", "render: --fps must be a finite number in [1, 240]"},
         {"render " + sc + " --msaa 99", "render: --msaa must be an integer in [0, 16]"},
         {"render " + sc + " --top-span inf", "render: --top-span must be a finite number of m > 0"},
-        {"render " + sc + " --seed -1", "render: --seed must be an integer >= 0 (got -1)"},
+        {"render " + sc + " --seed -1", "--seed: must be an integer in [0, 9223372036854775807]"},
         {"render " + sc + " --out ''", "render: --out must not be empty"},
         {"render " + sc + " --frames ''", "render: --frames must not be empty"},
+        {"render " + sc + " --duration 1e18",
+         "render: --duration must be a finite number of seconds in (0, 86400] (got 1e+18)"},
+        {"render " + sc + " --start 86000 --duration 1000",
+         "render: --start + --duration must be at most 86400 s (got 87000 s)"},
+        {"render " + sc + " --start 100000", "render: --start 100000 s is not before the end"},
+        {"render " + sc + " --seed 1e23", "--seed: must be an integer in"},
     };
     cases.insert(cases.end(), render.begin(), render.end());
   }
@@ -304,8 +352,9 @@ TEST(CliRanges, RenderVerifyPathRefuseBadValues) {
   }
   // The same wording as run's own check.
   usvsim("run " + sc + " --duration inf --out " + (dir / "o").string(), dir / "log.txt");
-  EXPECT_THAT(slurp(dir / "log.txt"),
-              HasSubstr("run: --duration must be a finite number of seconds > 0 (got inf)"));
+  EXPECT_THAT(
+      slurp(dir / "log.txt"),
+      HasSubstr("run: --duration must be a finite number of seconds in (0, 86400] (got inf)"));
   EXPECT_FALSE(fs::exists(dir / "o"));
 }
 

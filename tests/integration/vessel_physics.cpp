@@ -407,12 +407,57 @@ std::string load_error(const std::string& name, const std::string& from, const s
   return {};
 }
 
+// Writes the V2500 asset with one edit and loads it (throws what load_vessel throws).
+void load_error_free(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text =
+      read_text(std::filesystem::path(USVSIM_SOURCE_DIR) / "assets/vessels/v2500.yaml");
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::filesystem::path file = std::filesystem::path(USVSIM_TEST_TMP) / (name + ".yaml");
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  (void)load_vessel(file);
+}
+
 // Line number of the first occurrence of `needle` in the V2500 asset.
 int line_of(const std::string& needle) {
   const std::string text =
       read_text(std::filesystem::path(USVSIM_SOURCE_DIR) / "assets/vessels/v2500.yaml");
   const size_t at = text.find(needle);
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// The asset's consistency: the sections' extent against length_oa, the draft against the mass.
+TEST(VesselAsset, SectionsLongerThanLengthOaAreRefused) {
+  // Section 0 moved 2.4 km aft: the listing spans more than the vessel's overall length.
+  const std::string e = load_error("spread", "- {x: -1.2109375,", "- {x: -2400.0,");
+  EXPECT_NE(e.find("spread.yaml:" + std::to_string(line_of("length_oa: 2.5")) + ":"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("length_oa: the hull sections are 2401.29 m long, more than length_oa = 2.5"),
+            std::string::npos)
+      << e;
+}
+
+TEST(VesselAsset, SectionsShorterThanHalfTheLengthOaAreRefused) {
+  const std::string e = load_error("long", "length_oa: 2.5 ", "length_oa: 6.0 ");
+  EXPECT_NE(e.find("length_oa: the hull sections span 2.5 m, less than half of length_oa = 6"),
+            std::string::npos)
+      << e;
+}
+
+TEST(VesselAsset, DraftThatDoesNotMatchTheMassIsRefused) {
+  // At its 0.201 m draft the hull displaces 180 kg, not 90 (which float it at 0.147 m).
+  const std::string e = load_error("light", "mass: 180.0", "mass: 90.0");
+  EXPECT_NE(e.find("light.yaml:" + std::to_string(line_of("draft: 0.201")) + ":"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("draft: at draft = 0.201 m the hull displaces 18"), std::string::npos) << e;
+  EXPECT_NE(e.find("not its mass of 90 kg"), std::string::npos) << e;
+  EXPECT_NE(e.find("floats at a draft of 0.1466"), std::string::npos) << e;
+  // 5 % off the mass: within the 10 % tolerance.
+  EXPECT_NO_THROW(load_error_free("heavier", "mass: 180.0", "mass: 189.0"));
 }
 
 TEST(VesselAsset, NegativeMass) {

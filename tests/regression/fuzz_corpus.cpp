@@ -7,8 +7,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "usvsim/map.hpp"
+#include "usvsim/mission.hpp"
 #include "usvsim/scenario.hpp"
 #include "usvsim/vessel_asset.hpp"
 
@@ -41,13 +43,21 @@ TEST(FuzzCorpus, EveryReproducerGivesAConfigErrorOrLoads) {
   for (const auto& e : fs::directory_iterator(src / "tests/fuzz/corpus")) {
     fs::copy_file(e.path(), input, fs::copy_options::overwrite_existing);
     const std::string name = e.path().filename().string();
-    EXPECT_EQ(outcome([&] { (void)usvsim::load_scenario(input); }), "") << name;
+    EXPECT_EQ(outcome([&] {
+                const usvsim::ScenarioSpec spec = usvsim::load_scenario(input);
+                if (!spec.mission) return;
+                std::vector<usvsim::Diagnostic> diags;  // as fuzz_loaders.cpp: mission checks
+                const auto rm = usvsim::resolve_mission(*spec.mission, 2.5, diags);
+                if (rm.map) (void)usvsim::check_start_position(*rm.map, spec.initial, {});
+              }),
+              "")
+        << name;
     EXPECT_EQ(outcome([&] { (void)usvsim::load_suite(input); }), "") << name;
     EXPECT_EQ(outcome([&] { (void)usvsim::load_map(input); }), "") << name;
     EXPECT_EQ(outcome([&] { (void)usvsim::load_vessel(input); }), "") << name;
     ++n;
   }
-  EXPECT_GE(n, 2);
+  EXPECT_GE(n, 13);
 }
 
 }  // namespace

@@ -41,8 +41,8 @@ TEST(RenderAdapters, DerdeHavenQuays) {
   const auto q = quay_visuals(map, -1.2, 4.0);
   ASSERT_EQ(q.size(), map.quays.size());
   for (std::size_t i = 0; i < q.size(); ++i) {
-    ASSERT_EQ(q[i].outline_N.size(), map.quays[i].vertices.size());
-    EXPECT_EQ(q[i].outline_N[0].x(), map.quays[i].vertices[0].x);
+    ASSERT_EQ(q[i].outline_N.size(), map.quays[i].vertices_N.size());
+    EXPECT_EQ(q[i].outline_N[0].x(), map.quays[i].vertices_N[0].x());
     EXPECT_EQ(q[i].top_z_N, -1.2);
     EXPECT_NO_THROW(build_quay_mesh(q[i]));
   }
@@ -59,7 +59,7 @@ TEST(RenderAdapters, PathPolylineLiesOnThePath) {
   int on_arc = 0;
   for (std::size_t i = 1; i < pts.size(); ++i) {
     EXPECT_LE((pts[i] - pts[i - 1]).norm(), 10.0 + 1e-9);
-    const double r = (pts[i] - Eigen::Vector2d(arc.centre.x, arc.centre.y)).norm();
+    const double r = (pts[i] - arc.centre_N).norm();
     if (std::abs(r - 5.0) < 1e-9) ++on_arc;
   }
   // The quarter circle (7.85 m) in steps of at most 0.5 m: at least 16 points on it.

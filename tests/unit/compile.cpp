@@ -122,10 +122,10 @@ TEST_F(Compile, TheSeaDependsOnTheSeedOnly) {
 TEST_F(Compile, ExplicitInitialPoseOverridesThePathStart) {
   const fs::path dir = usvsim_test::tmp("initial_pose");
   std::ofstream(dir / "case.yaml") << "base: " << (kSrc / "scenarios/paper/calm.yaml").string()
-                                   << "\ninitial: {x: 12.5, y: -3, heading_deg: 90}\n";
+                                   << "\ninitial: {x: 12.5, y: 3, heading_deg: 90}\n";
   const auto m = usvsim::compile(usvsim::load_scenario(dir / "case.yaml"));
   EXPECT_EQ(m->start.x, 12.5);
-  EXPECT_EQ(m->start.y, -3.0);
+  EXPECT_EQ(m->start.y, 3.0);
   EXPECT_DOUBLE_EQ(m->start.psi, 90.0 * usvsim::hydro::kDegToRad);
 }
 

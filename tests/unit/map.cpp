@@ -1,5 +1,5 @@
-// Harbour map asset: the Derde Haven map and its routes meet the issue's requirements, the
-// loader is strict, and the geometry helpers are right.
+// Harbour map asset: the Derde Haven map and its routes (a paper-like route, clear of the quays),
+// the strict loader, and the geometry helpers.
 #include "usvsim/map.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "usvsim/clearance.hpp"
+#include "usvsim/hydro/polygon.hpp"
 #include "usvsim/hydro/units.hpp"
 #include "usvsim/path.hpp"
 #include "usvsim/yaml_reader.hpp"
@@ -20,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using usvsim::HarbourMap;
-using usvsim::Vec2N;
 
 using usvsim::hydro::kPi;
 
@@ -50,10 +50,10 @@ usvsim::Diagnostic first_error(const std::string& name, const std::string& text)
   return {};
 }
 
-std::vector<double> leg_headings_deg(const std::vector<Vec2N>& w) {
+std::vector<double> leg_headings_deg(const std::vector<Eigen::Vector2d>& w) {
   std::vector<double> out;
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    double h = std::atan2(w[i + 1].y - w[i].y, w[i + 1].x - w[i].x) * 180.0 / kPi;
+    double h = std::atan2(w[i + 1].y() - w[i].y(), w[i + 1].x() - w[i].x()) * 180.0 / kPi;
     if (h < 0) h += 360.0;
     out.push_back(h);
   }
@@ -70,24 +70,23 @@ TEST(HarbourMap, DerdeHavenLoads) {
   ASSERT_TRUE(m.routes.at("paper").speed.has_value());
   EXPECT_NEAR(*m.routes.at("paper").speed, 1.4, 1e-12);
   // Basin extents: about 150 m wide, a few hundred metres long (water between the quays).
-  for (const auto& q : m.quays) EXPECT_GE(q.vertices.size(), 3u);
+  for (const auto& q : m.quays) EXPECT_GE(q.vertices_N.size(), 3u);
   const auto& wl = m.routes.at("paper").waypoint_lines;
-  ASSERT_EQ(wl.size(), m.routes.at("paper").waypoints.size());
+  ASSERT_EQ(wl.size(), m.routes.at("paper").waypoints_N.size());
   EXPECT_GT(wl.front(), 0);
 }
 
-TEST(HarbourMap, PaperRouteMeetsTheIssue) {
+TEST(HarbourMap, PaperRouteHasItsLegsTurnsAndClearance) {
   const HarbourMap m = usvsim::load_map(kMap);
   const auto& route = m.routes.at("paper");
   const double R = usvsim::auto_turning_radius(1.4);
-  const auto rp = usvsim::build_route_path(route.waypoints, R);
+  const auto rp = usvsim::build_route_path(route.waypoints_N, R);
   EXPECT_TRUE(rp.warnings.empty()) << rp.warnings.front();
   // About 800 m (+-15%).
   EXPECT_NEAR(rp.path.length(), 800.0, 0.15 * 800.0);
-  // At least 20 m from any quay everywhere after filleting (sampled every 0.25 m: the sampled
-  // minimum is at most 0.125 m above the true one, so demand 20.125).
-  const auto c = usvsim::min_clearance(rp.path, m, 0.25);
-  EXPECT_GE(c.min_distance, 20.125) << "at s = " << c.s << " near " << m.quays[c.quay].name;
+  // At least 20 m from any quay everywhere after filleting (the exact distance).
+  const auto c = usvsim::min_clearance(rp.path, m);
+  EXPECT_GE(c.min_distance, 20.0) << "at s = " << c.s << " near " << m.quays[c.quay].name;
   // 90 deg corners and at least two acute turns (<= 45 deg between legs: |turn| >= 135 deg).
   int right_angles = 0, acute = 0;
   for (const auto& corner : rp.corners) {
@@ -100,7 +99,7 @@ TEST(HarbourMap, PaperRouteMeetsTheIssue) {
   // Legs heading north, east, south and west, so a disturbance from the north meets the
   // vessel from ahead, astern, port and starboard.
   bool n = false, e = false, s = false, w = false;
-  for (double h : leg_headings_deg(route.waypoints)) {
+  for (double h : leg_headings_deg(route.waypoints_N)) {
     n |= std::abs(h) < 1.0 || std::abs(h - 360.0) < 1.0;
     e |= std::abs(h - 90.0) < 1.0;
     s |= std::abs(h - 180.0) < 1.0;
@@ -108,7 +107,7 @@ TEST(HarbourMap, PaperRouteMeetsTheIssue) {
   }
   EXPECT_TRUE(n && e && s && w);
   // Every waypoint lies in the water (not inside a quay polygon).
-  for (const auto& p : route.waypoints) {
+  for (const auto& p : route.waypoints_N) {
     EXPECT_GT(usvsim::distance_to_nearest_quay(p, m).distance, 20.0);
   }
 }
@@ -116,7 +115,7 @@ TEST(HarbourMap, PaperRouteMeetsTheIssue) {
 TEST(HarbourMap, ShortRoute) {
   const HarbourMap m = usvsim::load_map(kMap);
   const auto rp =
-      usvsim::build_route_path(m.routes.at("short").waypoints, usvsim::auto_turning_radius(1.4));
+      usvsim::build_route_path(m.routes.at("short").waypoints_N, usvsim::auto_turning_radius(1.4));
   EXPECT_TRUE(rp.warnings.empty());
   EXPECT_GE(rp.path.length(), 150.0);
   EXPECT_LE(rp.path.length(), 200.0);
@@ -128,7 +127,7 @@ TEST(HarbourMap, ShortRoute) {
   }
   EXPECT_EQ(right_angles, 1);
   EXPECT_EQ(acute, 1);
-  EXPECT_GE(usvsim::min_clearance(rp.path, m).min_distance, 20.125);
+  EXPECT_GE(usvsim::min_clearance(rp.path, m).min_distance, 20.0);
 }
 
 TEST(HarbourMap, GeometryHelpers) {
@@ -137,16 +136,17 @@ TEST(HarbourMap, GeometryHelpers) {
   EXPECT_FALSE(usvsim::point_in_polygon({15, 5}, sq));
   EXPECT_NEAR(usvsim::distance_to_boundary({15, 5}, sq), 5.0, 1e-12);
   EXPECT_NEAR(usvsim::distance_to_boundary({13, 14}, sq), 5.0, 1e-12);  // to the corner
-  EXPECT_NEAR(std::abs(usvsim::signed_area(sq)), 100.0, 1e-12);
+  EXPECT_NEAR(std::abs(usvsim::hydro::signed_area(sq.vertices_N)), 100.0, 1e-12);
   HarbourMap m;
   m.quays.push_back(sq);
   EXPECT_NEAR(usvsim::distance_to_nearest_quay({5, 8}, m).distance, -2.0, 1e-12);  // inside
-  // A path running through the quay has negative clearance.
+  // A path running through the quay has clearance 0, first at the point where it enters.
   usvsim::Path p(usvsim::Pose2N{5, -20, kPi / 2});
   p.line(40);
-  const auto c = usvsim::min_clearance(p, m, 0.1);
-  EXPECT_NEAR(c.min_distance, -5.0, 0.05);
-  EXPECT_NEAR(c.where.y, 5.0, 0.1);
+  const auto c = usvsim::min_clearance(p, m);
+  EXPECT_EQ(c.min_distance, 0.0);
+  EXPECT_NEAR(c.where_N.y(), 0.0, 1e-9);
+  EXPECT_NEAR(c.s, 20.0, 1e-9);
 }
 
 // A bad map: its file name, text, the line of the first diagnostic (0: not checked) and what
@@ -190,6 +190,14 @@ const BadMap kBadMaps[] = {
      {"reverses"}},
     {"collinear", kBad + "quays:\n  - vertices: [[0, 0], [5, 0], [10, 0]]\n", 0, {"degenerate"}},
     {"no_name", "quays: []\n", 0, {"name"}},
+    {"control_in_route_name",
+     kBad + "quays: []\nroutes:\n  \"r\\u0085\": {waypoints: [[0, 0], [1, 0]]}\n",
+     4,
+     {"route name must be text", "U+0085"}},
+    {"control_in_quay_name",
+     kBad + "quays:\n  - name: \"q\\x9b\"\n    vertices: [[0, 0], [10, 0], [10, 10]]\n",
+     3,
+     {"quays[0].name", "U+009B"}},
 };
 
 // The case's name in test output (without it GoogleTest prints the struct's bytes).

@@ -120,14 +120,14 @@ TEST(Dubins, LeftMeansCounterClockwiseSeenFromAbove) {
   const usvsim::Path path = p->to_path();
   ASSERT_EQ(path.segments().size(), 1u);
   EXPECT_EQ(path.segments()[0].type, usvsim::SegmentType::LeftArc);
-  EXPECT_NEAR(path.segments()[0].centre.x, 0.0, kTol);
-  EXPECT_NEAR(path.segments()[0].centre.y, -R, kTol);
+  EXPECT_NEAR(path.segments()[0].centre_N.x(), 0.0, kTol);
+  EXPECT_NEAR(path.segments()[0].centre_N.y(), -R, kTol);
   EXPECT_LT(path.segments()[0].curvature(), 0.0);
 }
 
 // --- Independent construction: centres and tangents of the circles, in N. ---
 
-usvsim::Vec2N centre(const Pose2N& p, double sigma, double r) {
+Eigen::Vector2d centre(const Pose2N& p, double sigma, double r) {
   return {p.x - sigma * r * std::sin(p.psi), p.y + sigma * r * std::cos(p.psi)};
 }
 
@@ -136,8 +136,8 @@ std::optional<double> geometric_length(const Pose2N& a, const Pose2N& b, double 
   const char* n = usvsim::dubins_word_name(w);
   const double s0 = n[0] == 'R' ? 1.0 : -1.0;
   const double s1 = n[2] == 'R' ? 1.0 : -1.0;
-  const usvsim::Vec2N c0 = centre(a, s0, r), c1 = centre(b, s1, r);
-  const double dx = c1.x - c0.x, dy = c1.y - c0.y;
+  const Eigen::Vector2d c0 = centre(a, s0, r), c1 = centre(b, s1, r);
+  const double dx = c1.x() - c0.x(), dy = c1.y() - c0.y();
   const double D = std::hypot(dx, dy);
   const double bearing = std::atan2(dy, dx);
   if (n[1] == 'S') {
@@ -160,15 +160,15 @@ std::optional<double> geometric_length(const Pose2N& a, const Pose2N& b, double 
   const double off = std::sqrt(std::max(4 * r * r - D * D / 4, 0.0));
   std::optional<double> best;
   for (double side : {-1.0, 1.0}) {
-    const usvsim::Vec2N c2{(c0.x + c1.x) / 2 - side * off * dy / D,
-                           (c0.y + c1.y) / 2 + side * off * dx / D};
+    const Eigen::Vector2d c2{(c0.x() + c1.x()) / 2 - side * off * dy / D,
+                             (c0.y() + c1.y()) / 2 + side * off * dx / D};
     // Heading at a point q of a circle about c turning with sign s: q = c - s R stb(h).
-    const auto heading_at = [&](const usvsim::Vec2N& c, const usvsim::Vec2N& q, double s) {
-      const double sx = -s * (q.x - c.x) / r, sy = -s * (q.y - c.y) / r;  // = stb(h)
+    const auto heading_at = [&](const Eigen::Vector2d& c, const Eigen::Vector2d& q, double s) {
+      const double sx = -s * (q.x() - c.x()) / r, sy = -s * (q.y() - c.y()) / r;  // = stb(h)
       return std::atan2(-sx, sy);  // stb(h) = (-sin h, cos h)
     };
-    const usvsim::Vec2N j1{(c0.x + c2.x) / 2, (c0.y + c2.y) / 2};
-    const usvsim::Vec2N j2{(c1.x + c2.x) / 2, (c1.y + c2.y) / 2};
+    const Eigen::Vector2d j1{(c0.x() + c2.x()) / 2, (c0.y() + c2.y()) / 2};
+    const Eigen::Vector2d j2{(c1.x() + c2.x()) / 2, (c1.y() + c2.y()) / 2};
     const double h1 = heading_at(c0, j1, s0);
     const double h2 = heading_at(c2, j2, -s0);
     const double a1 = wrap_2pi(s0 * (h1 - a.psi));

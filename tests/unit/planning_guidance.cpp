@@ -91,8 +91,9 @@ TEST(Guidance, DistanceRuleAndLateralAcceleration) {
     auto g = usvsim::make_guidance(p, 1.4, law(k));
     const auto& out = g->update({50, 2, 0, 1.4, 0, 0});
     EXPECT_NEAR(out.l1_distance, usvsim::l1_distance(prm, 1.4), 1e-12);
-    EXPECT_NEAR(std::hypot(out.ref_point.x - 50, out.ref_point.y - 2), out.l1_distance, 1e-6);
-    EXPECT_NEAR(out.ref_point.y, 0.0, 1e-9);
+    EXPECT_NEAR(std::hypot(out.ref_point_N.x() - 50, out.ref_point_N.y() - 2), out.l1_distance,
+                1e-6);
+    EXPECT_NEAR(out.ref_point_N.y(), 0.0, 1e-9);
     EXPECT_NEAR(out.ref_s, 50.0 + std::sqrt(out.l1_distance * out.l1_distance - 4.0), 1e-6);
     // Vessel 2 m to starboard heading north: the L1 point is to port, eta < 0, turn to port.
     EXPECT_LT(out.eta, 0.0);
@@ -101,7 +102,7 @@ TEST(Guidance, DistanceRuleAndLateralAcceleration) {
     // a = 4 zeta^2 V^2 / L1 sin(eta) on a straight line (Park's K = 2 at zeta = 1/sqrt 2).
     EXPECT_NEAR(out.a_lat_cmd, 4 * 0.75 * 0.75 * 1.4 * 1.4 / out.l1_distance * std::sin(out.eta),
                 1e-12);
-    const double bearing = std::atan2(-2.0, out.ref_point.x - 50);
+    const double bearing = std::atan2(-2.0, out.ref_point_N.x() - 50);
     if (k == GuidanceLawKind::pursuit) {
       EXPECT_NEAR(out.psi_ref, bearing, 1e-9);  // bow at the L1 point
     } else {

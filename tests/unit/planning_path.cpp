@@ -12,7 +12,6 @@ using usvsim::Path;
 using usvsim::PathTracker;
 using usvsim::Pose2N;
 using usvsim::SegmentType;
-using usvsim::Vec2N;
 using usvsim::wrap_pi;
 
 using usvsim::hydro::kPi;
@@ -32,8 +31,8 @@ void expect_g1(const Path& p) {
 }
 
 // Distance from a point to the infinite line through a with heading psi.
-double line_distance(const Vec2N& c, const Vec2N& a, double psi) {
-  return std::abs(-(c.x - a.x) * std::sin(psi) + (c.y - a.y) * std::cos(psi));
+double line_distance(const Eigen::Vector2d& c, const Eigen::Vector2d& a, double psi) {
+  return std::abs(-(c.x() - a.x()) * std::sin(psi) + (c.y() - a.y()) * std::cos(psi));
 }
 
 TEST(Path, SegmentsAndCurvatureSign) {
@@ -43,8 +42,8 @@ TEST(Path, SegmentsAndCurvatureSign) {
   const auto& r = p.segments()[1];
   EXPECT_EQ(r.type, SegmentType::RightArc);
   EXPECT_NEAR(r.curvature(), 1.0 / 5.0, kTol);  // + = right turn
-  EXPECT_NEAR(r.centre.x, 10.0, kTol);          // centre to starboard (east) of a north heading
-  EXPECT_NEAR(r.centre.y, 5.0, kTol);
+  EXPECT_NEAR(r.centre_N.x(), 10.0, kTol);      // centre to starboard (east) of a north heading
+  EXPECT_NEAR(r.centre_N.y(), 5.0, kTol);
   EXPECT_NEAR(r.end.psi, kPi / 2, kTol);  // right turn: psi increases, north -> east
   const auto& l = p.segments()[2];
   EXPECT_NEAR(l.curvature(), -1.0 / 5.0, kTol);
@@ -76,11 +75,11 @@ TEST(Path, NinetyDegreeFilletIsTangentToBothLegs) {
   EXPECT_NEAR(segs[0].length, 90.0, kTol);
   EXPECT_NEAR(segs[1].radius, R, kTol);
   EXPECT_NEAR(segs[1].angle(), kPi / 2, kTol);
-  EXPECT_NEAR(segs[1].centre.x, 90.0, kTol);
-  EXPECT_NEAR(segs[1].centre.y, 10.0, kTol);
+  EXPECT_NEAR(segs[1].centre_N.x(), 90.0, kTol);
+  EXPECT_NEAR(segs[1].centre_N.y(), 10.0, kTol);
   // The centre is R from both legs (tangency), the arc ends on the second leg.
-  EXPECT_NEAR(line_distance(segs[1].centre, {0, 0}, 0.0), R, kTol);
-  EXPECT_NEAR(line_distance(segs[1].centre, {100, 0}, kPi / 2), R, kTol);
+  EXPECT_NEAR(line_distance(segs[1].centre_N, {0, 0}, 0.0), R, kTol);
+  EXPECT_NEAR(line_distance(segs[1].centre_N, {100, 0}, kPi / 2), R, kTol);
   EXPECT_NEAR(segs[1].end.x, 100.0, kTol);
   EXPECT_NEAR(segs[1].end.y, 10.0, kTol);
   EXPECT_NEAR(rp.path.end().x, 100.0, kTol);
@@ -97,8 +96,8 @@ TEST(Path, AcuteFilletGeometry) {
   // apart). Tangent points R tan(75 deg) from the corner along each leg.
   const double R = 8.0;
   const double out_psi = kPi / 2 - 5 * kPi / 6;  // east (90 deg) turned left by 150 deg
-  const Vec2N c{0, 100};
-  const Vec2N end{c.x + 100 * std::cos(out_psi), c.y + 100 * std::sin(out_psi)};
+  const Eigen::Vector2d c{0, 100};
+  const Eigen::Vector2d end{c.x() + 100 * std::cos(out_psi), c.y() + 100 * std::sin(out_psi)};
   const auto rp = usvsim::build_route_path({{0, 0}, c, end}, R);
   ASSERT_EQ(rp.path.segments().size(), 3u);
   const auto& arc = rp.path.segments()[1];
@@ -107,9 +106,9 @@ TEST(Path, AcuteFilletGeometry) {
   const double T = R * std::tan(5 * kPi / 12);
   EXPECT_NEAR(rp.corners[0].tangent_length, T, kTol);
   EXPECT_NEAR(arc.start.y, 100.0 - T, kTol);
-  EXPECT_NEAR(std::hypot(arc.end.x - c.x, arc.end.y - c.y), T, kTol);
-  EXPECT_NEAR(line_distance(arc.centre, {0, 0}, kPi / 2), R, kTol);
-  EXPECT_NEAR(line_distance(arc.centre, c, out_psi), R, kTol);
+  EXPECT_NEAR(std::hypot(arc.end.x - c.x(), arc.end.y - c.y()), T, kTol);
+  EXPECT_NEAR(line_distance(arc.centre_N, {0, 0}, kPi / 2), R, kTol);
+  EXPECT_NEAR(line_distance(arc.centre_N, c, out_psi), R, kTol);
   EXPECT_NEAR(wrap_pi(arc.end.psi - out_psi), 0.0, kTol);
   expect_g1(rp.path);
 }

@@ -1,6 +1,6 @@
-// Building blocks of the reliability checks (issue 13): the capsize monitor, CSV escaping of
-// names (telemetry headers, results.csv), the first point of a path that breaks the quay
-// clearance.
+// Building blocks of the reliability checks: the capsize monitor, CSV escaping of
+// names (telemetry headers, results.csv). The quay clearance of a path is in
+// planning_clearance.cpp.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +10,6 @@
 #include <sstream>
 #include <string>
 
-#include "usvsim/clearance.hpp"
 #include "usvsim/hydro/units.hpp"
 #include "usvsim/map.hpp"
 #include "usvsim/simulation.hpp"
@@ -89,31 +88,6 @@ TEST(CsvEscaping, TelemetryHeaderEscapesDiagnosticNames) {
   std::string header;
   std::getline(in, header);
   EXPECT_EQ(header, "t[s],\"gain,k[-]\",\"\"\"q\"\"[-]\"");
-}
-
-TEST(QuayClearanceGeometry, FirstViolationAlongThePath) {
-  usvsim::HarbourMap m;
-  m.quays.push_back({"a", {{0, 10}, {10, 10}, {10, 20}, {0, 20}}});    // y 10..20
-  m.quays.push_back({"b", {{0, -20}, {10, -20}, {10, -5}, {0, -5}}});  // y -20..-5
-  // Eastward along x = 5 from y = -30 (inside b from y = -20) to y = 30 (through a).
-  usvsim::Path p(usvsim::Pose2N{5, -30, kPi / 2});
-  p.line(60);
-  // The first offending point is where the path comes within 2 m of quay b (y = -22; the first
-  // 0.25 m sample past it), not the deepest one.
-  const auto v = usvsim::first_clearance_violation(p, m, 2.0, 0.25);
-  ASSERT_TRUE(v);
-  EXPECT_EQ(v->quay, 1u);
-  EXPECT_NEAR(v->where.y, -21.75, 1e-9);
-  EXPECT_NEAR(v->s, 8.25, 1e-9);
-  EXPECT_GE(v->distance, 1.75 - 1e-9);
-  EXPECT_LT(v->distance, 2.0);
-  // A path between the two with 2.5 m to spare keeps 2 m; not 3 m.
-  usvsim::Path q(usvsim::Pose2N{5, 0, kPi / 2});
-  q.line(7.5 - 2.5);  // y 0 .. 5, which is 5 m from both quays at its ends
-  EXPECT_FALSE(usvsim::first_clearance_violation(q, m, 5.0 - 1e-9, 0.25));
-  EXPECT_TRUE(usvsim::first_clearance_violation(q, m, 5.0 + 1e-3, 0.25));
-  // No quays: nothing to violate.
-  EXPECT_FALSE(usvsim::first_clearance_violation(p, usvsim::HarbourMap{}, 100.0));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -78,7 +79,7 @@ TEST(MissionOverlay, WaypointsOverABaseRouteNeedRouteNull) {
   ASSERT_TRUE(spec.mission.has_value());
   EXPECT_TRUE(spec.mission->route.empty());
   ASSERT_EQ(spec.mission->waypoints.size(), 2u);
-  EXPECT_EQ(spec.mission->waypoints[1].x, 50.0);
+  EXPECT_EQ(spec.mission->waypoints[1].x(), 50.0);
 }
 
 // Reproducers found by tests/fuzz (also in tests/fuzz/corpus): yaml-cpp's InvalidNode
@@ -156,6 +157,50 @@ TEST(YamlStrict, AliasExpansionIsBounded) {
                                             "x-current: &c {speed: 0.2, from_deg: 0}\n"
                                             "environment:\n  current: *c\n");
   EXPECT_THAT(first_error(g), HasSubstr("unknown key 'x-current'"));  // got past the bound
+}
+
+// A large flat document is refused at the node where it passes the bound, by the event parser
+// before any tree is built, and the message says what was counted (not aliases).
+TEST(YamlStrict, HugeFlatListIsRefusedAtTheBound) {
+  std::string text = "name: x\nlist:\n";
+  for (int i = 0; i < 150000; ++i) text += "  - " + std::to_string(i) + "\n";
+  const auto f = write("flat.yaml", text);
+  const std::string e = first_error(f);
+  EXPECT_THAT(e, HasSubstr("flat.yaml:99998:5: error: more than 100000 nodes (values, lists, "
+                           "maps) in the document"));
+  EXPECT_THAT(e, Not(HasSubstr("alias")));
+}
+
+// Files a scenario refers to (base, vessel, map) that are not regular files say so, instead
+// of "does not exist".
+TEST(YamlStrict, ReferencedNonRegularFilesSayWhatTheyAre) {
+  const fs::path fifo = fs::path(USVSIM_TEST_TMP) / "ref_fifo.yaml";
+  fs::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT(first_error(write("basefifo.yaml", "base: " + fifo.string() + "\nname: x\n")),
+              HasSubstr("base: file '" + fifo.string() + "' is not a regular file (a FIFO)"));
+  EXPECT_THAT(first_error(write("vzero.yaml", kBase + "vessel: /dev/zero\n")),
+              HasSubstr("vessel: file '/dev/zero' is not a regular file (a device)"));
+  EXPECT_THAT(first_error(write("vdir.yaml", kBase + "vessel: /tmp\n")),
+              HasSubstr("is not a regular file (a folder)"));
+  EXPECT_THAT(first_error(write("vnone.yaml", kBase + "vessel: nowhere.yaml\n")),
+              HasSubstr("vessel: file 'nowhere.yaml' does not exist"));
+}
+
+// C1 controls (U+0080..U+009F), NEL among them, are control characters in names, written raw
+// or as a YAML escape.
+TEST(YamlStrict, C1ControlCharactersInNamesAreRefused) {
+  EXPECT_THAT(first_error(write("nel.yaml", kBase + "name: \"a\\u0085b\"\n")),
+              HasSubstr("nel.yaml:2:7: error: name: expected a text string, got control "
+                        "character U+0085 at byte 1"));
+  EXPECT_THAT(first_error(write("csi.yaml", kBase + "name: a\xc2\x9b[31mb\n")),
+              HasSubstr("control character U+009B at byte 1"));
+  EXPECT_THAT(first_error(write("c80.yaml", kBase + "name: \"\\x80\"\n")),
+              HasSubstr("control character U+0080 at byte 0"));
+  // U+00A0 (no-break space) and U+00E9 are text.
+  EXPECT_EQ(first_error(write("nbsp.yaml", kBase + "name: caf\xc3\xa9\xc2\xa0x\n")), "");
+  EXPECT_THAT(usvsim::string_value_problem("\xc2\x9f").value_or(""), HasSubstr("U+009F"));
+  EXPECT_FALSE(usvsim::string_value_problem("\xc2\xa0"));
 }
 
 TEST(YamlStrict, ShippedScenariosStillLoad) {

@@ -7,48 +7,17 @@
 #include <numbers>
 #include <set>
 
+#include "usvsim/hydro/polygon.hpp"
 #include "usvsim/yaml_reader.hpp"
 
 namespace usvsim {
 
 namespace {
 
-double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
-
-// Closest point to p on the segment a-b.
-Vec2N closest_on_segment(const Vec2N& p, const Vec2N& a, const Vec2N& b) {
-  const double ux = b.x - a.x;
-  const double uy = b.y - a.y;
-  const double len2 = ux * ux + uy * uy;
-  double t = 0.0;
-  if (len2 > 0.0) t = std::clamp(((p.x - a.x) * ux + (p.y - a.y) * uy) / len2, 0.0, 1.0);
-  return {a.x + t * ux, a.y + t * uy};
-}
-
-// Proper or touching intersection of segments p1-p2 and q1-q2.
-bool segments_intersect(const Vec2N& p1, const Vec2N& p2, const Vec2N& q1, const Vec2N& q2) {
-  const auto orient = [](const Vec2N& a, const Vec2N& b, const Vec2N& c) {
-    const double v = cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
-    return (v > 1e-12) ? 1 : (v < -1e-12 ? -1 : 0);
-  };
-  const auto on_seg = [](const Vec2N& a, const Vec2N& b, const Vec2N& c) {
-    return std::min(a.x, b.x) - 1e-12 <= c.x && c.x <= std::max(a.x, b.x) + 1e-12 &&
-           std::min(a.y, b.y) - 1e-12 <= c.y && c.y <= std::max(a.y, b.y) + 1e-12;
-  };
-  const int o1 = orient(p1, p2, q1), o2 = orient(p1, p2, q2);
-  const int o3 = orient(q1, q2, p1), o4 = orient(q1, q2, p2);
-  if (o1 != o2 && o3 != o4) return true;
-  if (o1 == 0 && on_seg(p1, p2, q1)) return true;
-  if (o2 == 0 && on_seg(p1, p2, q2)) return true;
-  if (o3 == 0 && on_seg(q1, q2, p1)) return true;
-  if (o4 == 0 && on_seg(q1, q2, p2)) return true;
-  return false;
-}
-
 // Reads a list of [x, y] points. Records each point's 1-based line in `lines` if given.
-std::vector<Vec2N> read_points(YamlFile& file, MapReader& section, const std::string& key, bool& ok,
-                               std::vector<int>* lines) {
-  std::vector<Vec2N> pts;
+std::vector<Eigen::Vector2d> read_points(YamlFile& file, MapReader& section, const std::string& key,
+                                         bool& ok, std::vector<int>* lines) {
+  std::vector<Eigen::Vector2d> pts;
   const std::string where = section.key_path(key);
   if (!section.has(key)) {
     section.error("", "missing required key '" + key + "' (a list of [x, y] points, m)");
@@ -91,15 +60,15 @@ YAML::Mark item_mark(const YAML::Node& list, std::size_t i, const YAML::Mark& fa
 
 void validate_polygon(YamlFile& file, const Polygon& poly, const std::string& what,
                       const YAML::Node& list, const YAML::Mark& mark) {
-  const std::size_t n = poly.vertices.size();
+  const std::size_t n = poly.vertices_N.size();
   if (n < 3) {
     file.error(mark, what + ": a polygon needs at least 3 vertices, got " + std::to_string(n));
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2N& a = poly.vertices[i];
-    const Vec2N& b = poly.vertices[(i + 1) % n];
-    if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) {
+    const Eigen::Vector2d& a = poly.vertices_N[i];
+    const Eigen::Vector2d& b = poly.vertices_N[(i + 1) % n];
+    if (std::hypot(b.x() - a.x(), b.y() - a.y()) < 1e-6) {
       file.error(item_mark(list, (i + 1) % n, mark), what + ": vertices " + std::to_string(i) +
                                                          " and " + std::to_string((i + 1) % n) +
                                                          " coincide (degenerate polygon)");
@@ -110,15 +79,15 @@ void validate_polygon(YamlFile& file, const Polygon& poly, const std::string& wh
     for (std::size_t j = i + 1; j < n; ++j) {
       const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
       if (adjacent) continue;
-      if (segments_intersect(poly.vertices[i], poly.vertices[(i + 1) % n], poly.vertices[j],
-                             poly.vertices[(j + 1) % n])) {
+      if (segments_intersect(poly.vertices_N[i], poly.vertices_N[(i + 1) % n], poly.vertices_N[j],
+                             poly.vertices_N[(j + 1) % n])) {
         file.error(mark, what + ": edges " + std::to_string(i) + " and " + std::to_string(j) +
                              " cross (the polygon must be simple)");
         return;
       }
     }
   }
-  if (std::abs(signed_area(poly)) < 1e-6) {
+  if (std::abs(hydro::signed_area(poly.vertices_N)) < 1e-6) {
     file.error(mark, what + ": the polygon has zero area (degenerate: collinear vertices)");
     return;
   }
@@ -126,26 +95,26 @@ void validate_polygon(YamlFile& file, const Polygon& poly, const std::string& wh
 
 void validate_route(YamlFile& file, const Route& route, const std::string& what,
                     const YAML::Node& list, const YAML::Mark& mark) {
-  const std::size_t n = route.waypoints.size();
+  const std::size_t n = route.waypoints_N.size();
   if (n < 2) {
     file.error(mark, what + ": a route needs at least 2 waypoints, got " + std::to_string(n));
     return;
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Vec2N& a = route.waypoints[i];
-    const Vec2N& b = route.waypoints[i + 1];
-    if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) {
+    const Eigen::Vector2d& a = route.waypoints_N[i];
+    const Eigen::Vector2d& b = route.waypoints_N[i + 1];
+    if (std::hypot(b.x() - a.x(), b.y() - a.y()) < 1e-6) {
       file.error(item_mark(list, i + 1, mark), what + ": waypoints " + std::to_string(i) + " and " +
                                                    std::to_string(i + 1) + " coincide");
       return;
     }
   }
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Vec2N& a = route.waypoints[i - 1];
-    const Vec2N& b = route.waypoints[i];
-    const Vec2N& c = route.waypoints[i + 1];
-    const double turn =
-        wrap_pi(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x));
+    const Eigen::Vector2d& a = route.waypoints_N[i - 1];
+    const Eigen::Vector2d& b = route.waypoints_N[i];
+    const Eigen::Vector2d& c = route.waypoints_N[i + 1];
+    const double turn = wrap_pi(std::atan2(c.y() - b.y(), c.x() - b.x()) -
+                                std::atan2(b.y() - a.y(), b.x() - a.x()));
     if (std::abs(turn) > std::numbers::pi - 1e-6) {
       file.error(item_mark(list, i, mark),
                  what + ": the route reverses direction (180 deg) at waypoint " +
@@ -184,7 +153,7 @@ HarbourMap load_map(const std::filesystem::path& path) {
         bool ok = true;
         const YAML::Mark vmark = q.mark_of("vertices");
         const YAML::Node vlist = q.has("vertices") ? q.raw("vertices") : YAML::Node();
-        poly.vertices = read_points(file, q, "vertices", ok, nullptr);
+        poly.vertices_N = read_points(file, q, "vertices", ok, nullptr);
         q.finish();
         if (ok) validate_polygon(file, poly, q.key_path("vertices"), vlist, vmark);
         map.quays.push_back(std::move(poly));
@@ -203,6 +172,10 @@ HarbourMap load_map(const std::filesystem::path& path) {
           file.error(it->first.Mark(), "routes: route names must be plain strings");
           continue;
         }
+        if (auto why = string_value_problem(it->first.Scalar())) {
+          file.error(it->first.Mark(), "routes: a route name must be text, got " + *why);
+          continue;
+        }
         const std::string name = it->first.Scalar();
         const std::string key = "routes." + name;
         if (map.routes.count(name) != 0) {
@@ -218,7 +191,7 @@ HarbourMap load_map(const std::filesystem::path& path) {
         bool ok = true;
         const YAML::Mark wmark = r.has("waypoints") ? r.mark_of("waypoints") : r.mark();
         const YAML::Node wlist = r.has("waypoints") ? r.raw("waypoints") : YAML::Node();
-        route.waypoints = read_points(file, r, "waypoints", ok, &route.waypoint_lines);
+        route.waypoints_N = read_points(file, r, "waypoints", ok, &route.waypoint_lines);
         r.finish();
         if (ok) validate_route(file, route, r.key_path("waypoints"), wlist, wmark);
         map.routes.emplace(name, std::move(route));
@@ -230,55 +203,45 @@ HarbourMap load_map(const std::filesystem::path& path) {
   return map;
 }
 
-bool point_in_polygon(const Vec2N& p, const Polygon& poly) {
+bool point_in_polygon(const Eigen::Vector2d& p, const Polygon& poly) {
   // Even-odd rule: count crossings of a ray from p towards +y.
   bool inside = false;
-  const std::size_t n = poly.vertices.size();
+  const std::size_t n = poly.vertices_N.size();
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2N& a = poly.vertices[i];
-    const Vec2N& b = poly.vertices[j];
-    if ((a.x > p.x) != (b.x > p.x)) {
-      const double y_at = a.y + (p.x - a.x) * (b.y - a.y) / (b.x - a.x);
-      if (p.y < y_at) inside = !inside;
+    const Eigen::Vector2d& a = poly.vertices_N[i];
+    const Eigen::Vector2d& b = poly.vertices_N[j];
+    if ((a.x() > p.x()) != (b.x() > p.x())) {
+      const double y_at = a.y() + (p.x() - a.x()) * (b.y() - a.y()) / (b.x() - a.x());
+      if (p.y() < y_at) inside = !inside;
     }
   }
   return inside;
 }
 
-double distance_to_boundary(const Vec2N& p, const Polygon& poly) {
+double distance_to_boundary(const Eigen::Vector2d& p, const Polygon& poly) {
   double best = std::numeric_limits<double>::infinity();
-  const std::size_t n = poly.vertices.size();
+  const std::size_t n = poly.vertices_N.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2N c = closest_on_segment(p, poly.vertices[i], poly.vertices[(i + 1) % n]);
-    best = std::min(best, std::hypot(p.x - c.x, p.y - c.y));
+    const Eigen::Vector2d c =
+        closest_on_segment(p, poly.vertices_N[i], poly.vertices_N[(i + 1) % n]);
+    best = std::min(best, std::hypot(p.x() - c.x(), p.y() - c.y()));
   }
   return best;
 }
 
-double signed_area(const Polygon& poly) {
-  // Shoelace formula.
-  double a = 0.0;
-  const std::size_t n = poly.vertices.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2N& p = poly.vertices[i];
-    const Vec2N& q = poly.vertices[(i + 1) % n];
-    a += cross(p.x, p.y, q.x, q.y);
-  }
-  return 0.5 * a;
-}
-
-QuayDistance distance_to_nearest_quay(const Vec2N& p, const HarbourMap& map) {
+QuayDistance distance_to_nearest_quay(const Eigen::Vector2d& p, const HarbourMap& map) {
   QuayDistance out;
   out.distance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < map.quays.size(); ++k) {
     const Polygon& poly = map.quays[k];
-    const std::size_t n = poly.vertices.size();
+    const std::size_t n = poly.vertices_N.size();
     if (n < 3) continue;
     double best = std::numeric_limits<double>::infinity();
-    Vec2N best_pt;
+    Eigen::Vector2d best_pt = Eigen::Vector2d::Zero();
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec2N c = closest_on_segment(p, poly.vertices[i], poly.vertices[(i + 1) % n]);
-      const double d = std::hypot(p.x - c.x, p.y - c.y);
+      const Eigen::Vector2d c =
+          closest_on_segment(p, poly.vertices_N[i], poly.vertices_N[(i + 1) % n]);
+      const double d = std::hypot(p.x() - c.x(), p.y() - c.y());
       if (d < best) {
         best = d;
         best_pt = c;
@@ -288,7 +251,7 @@ QuayDistance distance_to_nearest_quay(const Vec2N& p, const HarbourMap& map) {
     if (signed_d < out.distance) {
       out.distance = signed_d;
       out.quay = k;
-      out.nearest = best_pt;
+      out.nearest_N = best_pt;
     }
   }
   return out;

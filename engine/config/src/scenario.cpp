@@ -221,6 +221,7 @@ void read_mission(MapReader m, MissionSpec& ms) {
 }
 
 void read_initial(MapReader m, InitialSpec& s) {
+  if (m.has("x") || m.has("y")) s.where = mark_where(m, m.mark_of(m.has("x") ? "x" : "y"));
   if (auto v = m.optional_number("x", Range::any("m"))) s.x = *v;
   if (auto v = m.optional_number("y", Range::any("m"))) s.y = *v;
   if (auto v = m.optional_number("heading_deg", Range::closed(-360.0, 360.0, "deg")))

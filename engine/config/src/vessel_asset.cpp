@@ -11,6 +11,7 @@
 #include "usvsim/hydro/hull.hpp"
 #include "usvsim/hydro/polygon.hpp"
 #include "usvsim/hydro/units.hpp"
+#include "usvsim/planar.hpp"  // segments_intersect (of the (y, z) plane here)
 #include "usvsim/yaml_reader.hpp"
 
 namespace usvsim {
@@ -32,27 +33,6 @@ std::string fmt3(const Eigen::Vector3d& v) {
 
 Eigen::Vector3d vec3(const std::vector<double>& v, const Eigen::Vector3d& fallback) {
   return v.size() == 3 ? Eigen::Vector3d(v[0], v[1], v[2]) : fallback;
-}
-
-// Proper intersection (or touching) of segments ab and cd.
-bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                        const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
-  auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-    const double v = (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
-    const double scale = 1e-12 * ((q - p).norm() + (r - p).norm()) * ((q - p).norm() + 1.0);
-    return v > scale ? 1 : (v < -scale ? -1 : 0);
-  };
-  auto on_seg = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-    return std::min(p.x(), r.x()) - 1e-12 <= q.x() && q.x() <= std::max(p.x(), r.x()) + 1e-12 &&
-           std::min(p.y(), r.y()) - 1e-12 <= q.y() && q.y() <= std::max(p.y(), r.y()) + 1e-12;
-  };
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o1 != o2 && o3 != o4) return true;
-  if (o1 == 0 && on_seg(a, c, b)) return true;
-  if (o2 == 0 && on_seg(a, d, b)) return true;
-  if (o3 == 0 && on_seg(c, a, d)) return true;
-  if (o4 == 0 && on_seg(c, b, d)) return true;
-  return false;
 }
 
 // The polygon of a section: closed, at least 3 distinct vertices, simple, non-zero area. Drops
@@ -457,8 +437,78 @@ void check_inside_hull(YamlFile& file, MapReader& root, const hydro::VesselParam
   }
 }
 
+// The hull sections against the overall length: length_oa is the vessel's greatest length, so
+// the sections (the hull, a part of it) may not be longer, up to the 1 um rounding of a listing;
+// and they must span at least half of it. What lies beyond the hull on a real craft (a transom
+// motor, a bow fitting, fenders) is a small part of it, so a listing shorter than half the
+// overall length has lost sections or is at the wrong scale (length_oa also sets the default
+// quay clearance, the windage length and the render's hull).
+void check_sections_extent(MapReader& root, const hydro::VesselParams& v,
+                           const YAML::Mark& sections_mark) {
+  if (v.hull.empty()) return;
+  double aft = v.hull.front().x_B - 0.5 * v.hull.front().dx;
+  double fore = aft;
+  for (const auto& s : v.hull) {
+    aft = std::min(aft, s.x_B - 0.5 * s.dx);
+    fore = std::max(fore, s.x_B + 0.5 * s.dx);
+  }
+  const double extent = fore - aft;
+  const std::string where = " (hull.sections at line " + std::to_string(sections_mark.line + 1) +
+                            " run from x = " + fmt(aft) + " to " + fmt(fore) + " m)";
+  if (extent > v.length_oa + 1e-6) {
+    root.error("length_oa", "the hull sections are " + fmt(extent) +
+                                " m long, more than length_oa = " + fmt(v.length_oa) + " m" +
+                                where);
+  } else if (extent < 0.5 * v.length_oa) {
+    root.error("length_oa", "the hull sections span " + fmt(extent) +
+                                " m, less than half of length_oa = " + fmt(v.length_oa) + " m" +
+                                where);
+  }
+}
+
+// The submerged volume (m^3) of the hull upright and level with its deepest point `draft` below
+// the water: each section clipped to z_B >= z_keel - draft (z down), shoelace area times dx.
+double volume_at_draft(const hydro::VesselParams& v, double draft) {
+  double z_keel = -1e300;
+  for (const auto& s : v.hull)
+    for (const auto& p : s.yz) z_keel = std::max(z_keel, p.y());
+  const double z_wl = z_keel - draft;
+  double volume = 0.0;
+  std::vector<Eigen::Vector2d> wet;
+  for (const auto& s : v.hull) {
+    wet.clear();
+    const size_t n = s.yz.size();
+    for (size_t i = 0; i < n; ++i) {  // Sutherland-Hodgman against the one edge z = z_wl
+      const Eigen::Vector2d& a = s.yz[i];
+      const Eigen::Vector2d& b = s.yz[(i + 1) % n];
+      const bool a_in = a.y() >= z_wl, b_in = b.y() >= z_wl;
+      if (a_in) wet.push_back(a);
+      if (a_in != b_in) wet.push_back(a + (z_wl - a.y()) / (b.y() - a.y()) * (b - a));
+    }
+    if (wet.size() >= 3) volume += std::abs(hydro::signed_area(wet)) * s.dx;
+  }
+  return volume;
+}
+
+// The given draft against the mass: upright with its deepest point at `draft`, the hull must
+// displace the mass within 10 %. The draft is nominal: quoted to two figures it is within
+// 2.5 %, which moves the displacement by up to 4 % (dV / V = dT / (C_vp T), vertical prismatic
+// coefficient C_vp about 0.6 for these hulls); 10 % is over twice that, and a tenth of the error
+// of a mass or a hull listing in the wrong unit or scale. (Heel and trim at equilibrium do not
+// enter: the displacement at a level draft is the asset's own statement.)
+void check_draft(MapReader& root, const hydro::VesselParams& v,
+                 const hydro::FluidProperties& fluid) {
+  const double displaced = fluid.rho * volume_at_draft(v, v.draft);
+  if (std::abs(displaced - v.mass) <= 0.1 * v.mass) return;
+  root.error("draft", "at draft = " + fmt(v.draft) + " m the hull displaces " + fmt(displaced) +
+                          " kg (rho = " + fmt(fluid.rho) + " kg/m^3), not its mass of " +
+                          fmt(v.mass) + " kg (within 10 %); it floats at a draft of " +
+                          fmt(v.hydrostatics.draft) +
+                          " m: the mass, the draft or the hull sections are wrong");
+}
+
 // Hydrostatics (hydro::compute_hydrostatics), refused when the vessel sinks or is not stable.
-void compute_hydrostatics_checked(MapReader& root, hydro::VesselParams& v,
+bool compute_hydrostatics_checked(MapReader& root, hydro::VesselParams& v,
                                   const hydro::FluidProperties& fluid,
                                   const YAML::Mark& sections_mark) {
   try {
@@ -468,6 +518,7 @@ void compute_hydrostatics_checked(MapReader& root, hydro::VesselParams& v,
       root.error("cg", "the vessel is not stable upright: GM_T = " + fmt(hs.gm_t) +
                            " m, GM_L = " + fmt(hs.gm_l) + " m (lower the centre of gravity)");
     }
+    return true;
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
     if (msg.rfind("sinks", 0) == 0) {
@@ -478,6 +529,7 @@ void compute_hydrostatics_checked(MapReader& root, hydro::VesselParams& v,
       root.error("cg", msg);
     }
   }
+  return false;
 }
 
 }  // namespace
@@ -516,7 +568,8 @@ hydro::VesselParams load_vessel(const std::filesystem::path& path,
 
   if (geometry_ok) {
     check_inside_hull(file, root, v, thruster_marks, fin_marks);
-    compute_hydrostatics_checked(root, v, fluid, sections_mark);
+    check_sections_extent(root, v, sections_mark);
+    if (compute_hydrostatics_checked(root, v, fluid, sections_mark)) check_draft(root, v, fluid);
   }
   file.throw_if_errors();
   return v;

@@ -81,9 +81,16 @@ std::optional<Diagnostic> check_leading_comma(const std::string& file, const std
   return std::nullopt;
 }
 
-// Notes the position of the first node a parsed document emits, nothing else.
-class FirstMark final : public YAML::EventHandler {
+// Thrown by NodeCounter to stop the parser once the budget is spent.
+struct TooManyNodes {
+  YAML::Mark mark;
+};
+
+// Notes the position of the first node a parsed document emits and counts the nodes, throwing
+// TooManyNodes past `budget` (an alias counts once here: its expansion is bounded later).
+class NodeCounter final : public YAML::EventHandler {
  public:
+  explicit NodeCounter(long budget) : budget_(budget) {}
   bool any = false;
   YAML::Mark mark;
   void OnDocumentStart(const YAML::Mark&) override {}
@@ -109,22 +116,37 @@ class FirstMark final : public YAML::EventHandler {
   void note(const YAML::Mark& m) {
     if (!any) mark = m;
     any = true;
+    if (--budget_ < 0) throw TooManyNodes{m};
   }
+  long budget_;
 };
 
-// Where the second document of `text` starts, if it has one. yaml-cpp's LoadAll never
-// returns when a ',' follows a complete top-level document (`[a] ,`, `"x" ,`, `a` `...`
-// `,`; found by tests/fuzz): the parser hands out an empty document without consuming the
-// token, forever. Parsing at most two documents bounds that.
 }  // namespace
 
-std::optional<YAML::Mark> second_document(const std::string& text) {
+// yaml-cpp's LoadAll never returns when a ',' follows a complete top-level document (`[a] ,`,
+// `"x" ,`, `a` `...` `,`; found by tests/fuzz): the parser hands out an empty document without
+// consuming the token, forever. Parsing at most two documents bounds that. The parser reads
+// its input as it goes, so a budget of nodes also bounds the time a huge document takes to
+// refuse (a 4 MiB flat list is about 10^6 nodes, seconds to build as a tree).
+DocumentScan scan_documents(const std::string& text, long max_nodes) {
+  DocumentScan out;
   std::istringstream in(text);
   YAML::Parser parser(in);
-  FirstMark first, second;
-  if (!parser.HandleNextDocument(first)) return std::nullopt;
-  if (!parser.HandleNextDocument(second)) return std::nullopt;
-  return second.any ? second.mark : YAML::Mark();
+  NodeCounter first(max_nodes);
+  try {
+    if (!parser.HandleNextDocument(first)) return out;
+  } catch (const TooManyNodes& e) {
+    out.too_many_nodes = e.mark;
+    return out;
+  }
+  out.first = first.any ? first.mark : YAML::Mark();
+  NodeCounter second(0);  // its first node ends the scan
+  try {
+    if (!parser.HandleNextDocument(second)) return out;
+  } catch (const TooManyNodes&) {
+  }
+  out.second = second.any ? second.mark : YAML::Mark();
+  return out;
 }
 
 std::optional<Diagnostic> check_yaml_text(const std::string& file, const std::string& text) {

@@ -15,7 +15,14 @@ namespace usvsim {
 // token is ','; nullopt when the text is fit to parse.
 std::optional<Diagnostic> check_yaml_text(const std::string& file, const std::string& text);
 
-// Where the second document of `text` starts, if it has one (a null Mark when it is empty).
-std::optional<YAML::Mark> second_document(const std::string& text);
+// One pass of yaml-cpp's event parser over at most the first two documents of `text`.
+struct DocumentScan {
+  YAML::Mark first;  // the first document's first node (a null Mark when it is empty)
+  // Where the second document starts, if there is one (a null Mark when it is empty).
+  std::optional<YAML::Mark> second;
+  // Where the first document passed `max_nodes` nodes (aliases unexpanded), if it did.
+  std::optional<YAML::Mark> too_many_nodes;
+};
+DocumentScan scan_documents(const std::string& text, long max_nodes);
 
 }  // namespace usvsim

@@ -97,23 +97,45 @@ bool find_duplicate_keys(const YAML::Node& n, YamlFile& file, long& budget, int 
   return true;
 }
 
+// Why `path` cannot be read as a YAML file: it does not exist, or it is not a regular file (a
+// FIFO, a device such as /dev/zero or a folder would block or never end); nullopt when it is.
+std::optional<std::string> file_problem(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (st.type() == std::filesystem::file_type::not_found) return "does not exist";
+  if (ec) return "cannot be read: " + ec.message();
+  switch (st.type()) {
+    case std::filesystem::file_type::regular:
+      return std::nullopt;
+    case std::filesystem::file_type::directory:
+      return "not a regular file (a folder)";
+    case std::filesystem::file_type::fifo:
+      return "not a regular file (a FIFO)";
+    case std::filesystem::file_type::character:
+    case std::filesystem::file_type::block:
+      return "not a regular file (a device)";
+    case std::filesystem::file_type::socket:
+      return "not a regular file (a socket)";
+    default:
+      return "not a regular file";
+  }
+}
+
 }  // namespace
 
 YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
-  std::error_code ec;
-  const auto st = std::filesystem::status(path_, ec);
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    diags_.push_back({path_.string(), 0, 0, "not a regular file"});
+  if (auto why = file_problem(path_)) {
+    if (*why == "does not exist") why = "cannot open file: it does not exist";
+    diags_.push_back({path_.string(), 0, 0, std::move(*why)});
     return;
   }
-  if (!ec && std::filesystem::exists(st)) {
-    const auto size = std::filesystem::file_size(path_, ec);
-    if (!ec && size > kMaxYamlBytes) {
-      diags_.push_back({path_.string(), 0, 0,
-                        "file too large (" + std::to_string(size) + " bytes; at most " +
-                            std::to_string(kMaxYamlBytes) + ")"});
-      return;
-    }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path_, ec);
+  if (!ec && size > kMaxYamlBytes) {
+    diags_.push_back({path_.string(), 0, 0,
+                      "file too large (" + std::to_string(size) + " bytes; at most " +
+                          std::to_string(kMaxYamlBytes) + ")"});
+    return;
   }
   std::ifstream in(path_);
   if (!in) {
@@ -128,26 +150,34 @@ YamlFile::YamlFile(std::filesystem::path path) : path_(std::move(path)) {
     return;
   }
   try {
-    root_ = YAML::Load(text);
-    if (const auto second = second_document(text)) {
-      const YAML::Mark& m = *second;
-      const auto at = static_cast<size_t>(m.pos);
-      const bool stray_comma = !m.is_null() && at < text.size() && text[at] == ',';
-      const int first_line = root_.Mark().is_null() ? 1 : root_.Mark().line + 1;
-      diags_.push_back({path_.string(), m.is_null() ? 0 : m.line + 1,
-                        m.is_null() ? 0 : m.column + 1,
-                        stray_comma ? "YAML syntax error: ',' after the end of the document "
-                                      "(outside any flow collection)"
-                                    : "a second YAML document (a file holds one document; "
-                                      "the first starts at line " +
-                                          std::to_string(first_line) + ")"});
+    const DocumentScan scan = scan_documents(text, kMaxExpandedNodes);  // yaml_prescan.cpp
+    if (scan.too_many_nodes) {
+      const YAML::Mark& m = *scan.too_many_nodes;
+      diags_.push_back({path_.string(), m.line + 1, m.column + 1,
+                        "more than " + std::to_string(kMaxExpandedNodes) +
+                            " nodes (values, lists, maps) in the document: refused (a scenario, "
+                            "suite, vessel or map file has at most a few thousand)"});
       return;
     }
+    if (scan.second) {
+      const YAML::Mark& m = *scan.second;
+      const auto at = static_cast<size_t>(m.pos);
+      const bool stray_comma = !m.is_null() && at < text.size() && text[at] == ',';
+      diags_.push_back(
+          {path_.string(), m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1,
+           stray_comma ? "YAML syntax error: ',' after the end of the document "
+                         "(outside any flow collection)"
+                       : "a second YAML document (a file holds one document; "
+                         "the first starts at line " +
+                             std::to_string(scan.first.is_null() ? 1 : scan.first.line + 1) + ")"});
+      return;
+    }
+    root_ = YAML::Load(text);
     long budget = kMaxExpandedNodes;
     if (!find_duplicate_keys(root_, *this, budget)) {
       diags_.push_back({path_.string(), 0, 0,
                         "the document expands to more than " + std::to_string(kMaxExpandedNodes) +
-                            " nodes (aliases repeating aliases?): refused"});
+                            " nodes through its aliases (*name): refused"});
       return;
     }
     if (!diags_.empty()) return;
@@ -416,10 +446,10 @@ std::optional<std::filesystem::path> MapReader::file_path(const std::string& key
   if (rel.empty()) return std::nullopt;
   std::filesystem::path p = rel;
   if (p.is_relative()) p = file_->dir() / p;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) {
-    error(key,
-          "file '" + rel + "' does not exist (resolved to " + p.lexically_normal().string() + ")");
+  if (auto why = file_problem(p)) {
+    const bool missing = why->rfind("does", 0) == 0;
+    error(key, "file '" + rel + "' " + (missing ? "" : "is ") + *why + " (resolved to " +
+                   p.lexically_normal().string() + ")");
     return std::nullopt;
   }
   return p.lexically_normal();
@@ -491,6 +521,13 @@ std::optional<std::string> string_value_problem(std::string_view s) {
       ok = false;
     if (!ok) {
       std::snprintf(buf, sizeof(buf), "invalid UTF-8 (byte 0x%02x at byte %zu)", c, i);
+      return std::string(buf);
+    }
+    // The C1 controls U+0080..U+009F (NEL U+0085 is a line break to some readers) are control
+    // characters as much as the C0 ones.
+    if (len == 2 && cp <= 0x9f) {
+      std::snprintf(buf, sizeof(buf), "control character U+%04X at byte %zu",
+                    static_cast<unsigned>(cp), i);
       return std::string(buf);
     }
     i += len;

@@ -164,7 +164,7 @@ class LookAhead {
       }
     }
     const Pose2N ref = path_->pose_at(s_hi);
-    out.ref_point = {ref.x, ref.y};
+    out.ref_point_N = {ref.x, ref.y};
     out.ref_s = s_hi;
     out.ref_held = !reachable(ref, s_hi, tp.segment);
     return ref;

@@ -17,13 +17,45 @@ std::string fmt_m(double v) {
   return buf;
 }
 
-std::string point_text(const Vec2N& p) { return "(" + fmt_m(p.x) + ", " + fmt_m(p.y) + ")"; }
+std::string point_text(const Eigen::Vector2d& p) {
+  return "(" + fmt_m(p.x()) + ", " + fmt_m(p.y()) + ")";
+}
+
+// Which leg or corner the violation is on: a line lies on the leg nearest to it; an arc is
+// the fillet of the interior waypoint nearest to its two tangent points. Returns the waypoint
+// (the leg's first) and whether it is a turn.
+std::pair<std::size_t, bool> leg_of(const std::vector<Eigen::Vector2d>& waypoints,
+                                    const Segment& seg, const Eigen::Vector2d& where) {
+  std::size_t leg = 0;
+  double best = std::numeric_limits<double>::infinity();
+  if (seg.type == SegmentType::Line || waypoints.size() < 3) {
+    for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+      const Eigen::Vector2d c = closest_on_segment(where, waypoints[i], waypoints[i + 1]);
+      const double d = std::hypot(c.x() - where.x(), c.y() - where.y());
+      if (d < best) {
+        best = d;
+        leg = i;
+      }
+    }
+    return {leg, false};
+  }
+  for (std::size_t i = 1; i + 1 < waypoints.size(); ++i) {
+    const Eigen::Vector2d& w = waypoints[i];
+    const double d = std::hypot(w.x() - seg.start.x, w.y() - seg.start.y) +
+                     std::hypot(w.x() - seg.end.x, w.y() - seg.end.y);
+    if (d < best) {
+      best = d;
+      leg = i;
+    }
+  }
+  return {leg, true};
+}
 
 // The path (after filleting) keeps `clearance` from every quay polygon: a waypoint on land, or
-// the first point of the path that comes too close (or lies inside a quay), with the leg or the
-// corner it is on. Positioned at the waypoint (explicit list) or the `route` key.
+// the first point of the path that comes too close (or the first crossing of a quay), with the
+// leg or the corner it is on. Positioned at the waypoint (explicit list) or the `route` key.
 std::optional<Diagnostic> check_quay_clearance(const MissionSpec& ms, const HarbourMap& map,
-                                               const std::vector<Vec2N>& waypoints,
+                                               const std::vector<Eigen::Vector2d>& waypoints,
                                                const Path& path, double clearance) {
   const bool explicit_list = ms.route.empty();
   const std::string what = explicit_list ? "mission.waypoints" : "mission.route '" + ms.route + "'";
@@ -53,45 +85,19 @@ std::optional<Diagnostic> check_quay_clearance(const MissionSpec& ms, const Harb
   }
   const auto v = first_clearance_violation(path, map, clearance);
   if (!v) return std::nullopt;
-  // Which leg or corner: a line lies on the leg nearest to it; an arc is the fillet of the
-  // interior waypoint nearest to its two tangent points.
   const Segment& seg = path.segments().empty() ? Segment{} : path.segments()[v->segment];
-  std::size_t leg = 0;
-  std::string on;
-  if (seg.type == SegmentType::Line || waypoints.size() < 3) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
-      const Vec2N a = waypoints[i], b = waypoints[i + 1];
-      const double dx = b.x - a.x, dy = b.y - a.y;
-      const double l2 = dx * dx + dy * dy;
-      const double t =
-          l2 > 0.0 ? std::clamp(((v->where.x - a.x) * dx + (v->where.y - a.y) * dy) / l2, 0.0, 1.0)
-                   : 0.0;
-      const double d = std::hypot(a.x + t * dx - v->where.x, a.y + t * dy - v->where.y);
-      if (d < best) {
-        best = d;
-        leg = i;
-      }
-    }
-    on = "on the leg from " + wp_text(leg) + " to " + wp_text(leg + 1);
-  } else {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 1; i + 1 < waypoints.size(); ++i) {
-      const double d = std::hypot(waypoints[i].x - seg.start.x, waypoints[i].y - seg.start.y) +
-                       std::hypot(waypoints[i].x - seg.end.x, waypoints[i].y - seg.end.y);
-      if (d < best) {
-        best = d;
-        leg = i;
-      }
-    }
-    on = "in the turn at " + wp_text(leg);
-  }
+  const auto [leg, turn] = leg_of(waypoints, seg, v->crossing_N.value_or(v->where_N));
+  const std::string on = turn ? "in the turn at " + wp_text(leg)
+                              : "on the leg from " + wp_text(leg) + " to " + wp_text(leg + 1);
   const std::string quay = map.quays[v->quay].name;
-  const std::string how = v->distance < 0.0
-                              ? "crosses quay " + quay + " (" + fmt_m(-v->distance) + " m inside)"
-                              : "comes within " + fmt_m(v->distance) + " m of quay " + quay;
-  return at(where(leg), what + ": the path " + how + " at " + point_text(v->where) + ", " + on +
-                            ", " + fmt_m(v->s) + " m along the path" + rule);
+  const std::string how = v->crossing_N
+                              ? "crosses quay " + quay + " at " + point_text(*v->crossing_N)
+                              : "comes within " + fmt_m(v->distance) + " m of quay " + quay +
+                                    " (closer than " + fmt_m(clearance) + " m from " +
+                                    point_text(v->where_N) + ")";
+  return at(where(leg), what + ": the path " + how + ", " + on + ", " +
+                            fmt_m(v->crossing_N ? v->crossing_s : v->s) + " m along the path" +
+                            rule);
 }
 
 }  // namespace
@@ -120,11 +126,11 @@ ResolvedMission resolve_mission(const MissionSpec& ms, double default_clearance,
                                " (routes: " + names + ")"));
       } else {
         rm.route_name = ms.route;
-        rm.waypoints = it->second.waypoints;
+        rm.waypoints_N = it->second.waypoints_N;
       }
     }
   } else {
-    for (const auto& w : ms.waypoints) rm.waypoints.push_back({w.x, w.y});
+    rm.waypoints_N = ms.waypoints;
   }
   if (overrides.turning_radius) {
     rm.turning_radius = *overrides.turning_radius;
@@ -138,9 +144,9 @@ ResolvedMission resolve_mission(const MissionSpec& ms, double default_clearance,
     os << "auto: " << auto_turning_radius_rule() << ", at U = " << rm.speed << " m/s";
     rm.radius_rule = os.str();
   }
-  if (rm.waypoints.size() >= 2) {
+  if (rm.waypoints_N.size() >= 2) {
     try {
-      rm.route = build_route_path(rm.waypoints, rm.turning_radius);
+      rm.route = build_route_path(rm.waypoints_N, rm.turning_radius);
     } catch (const PathError& e) {
       // Point at the waypoint itself: its line in the map file, or its entry in the list.
       Diagnostic where = ms.where;
@@ -158,11 +164,22 @@ ResolvedMission resolve_mission(const MissionSpec& ms, double default_clearance,
   }
   // The clearance only means something for a path that resolved without problems.
   if (rm.route && rm.map && diags.size() == diags_before) {
-    rm.clearance_problem = check_quay_clearance(ms, *rm.map, rm.waypoints, rm.route->path,
+    rm.clearance_problem = check_quay_clearance(ms, *rm.map, rm.waypoints_N, rm.route->path,
                                                 ms.quay_clearance.value_or(default_clearance));
     if (rm.clearance_problem && clearance_is_error) diags.push_back(*rm.clearance_problem);
   }
   return rm;
+}
+
+std::optional<Diagnostic> check_start_position(const HarbourMap& map, const InitialSpec& initial,
+                                               const Pose2N& start) {
+  if (!initial.x && !initial.y) return std::nullopt;
+  const Eigen::Vector2d p(start.x, start.y);
+  const QuayDistance q = distance_to_nearest_quay(p, map);
+  if (!(q.distance < 0.0)) return std::nullopt;
+  return at(initial.where, "initial: the start position " + point_text(p) +
+                               " is on land: inside quay " + map.quays[q.quay].name + " of map " +
+                               map.file.string() + " (" + fmt_m(-q.distance) + " m from its edge)");
 }
 
 }  // namespace usvsim

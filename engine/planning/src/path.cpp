@@ -17,7 +17,7 @@ using usvsim::hydro::kPi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Starboard unit vector of heading psi in N: the heading (cos psi, sin psi) turned +90 deg.
-Vec2N starboard(double psi) { return {-std::sin(psi), std::cos(psi)}; }
+Eigen::Vector2d starboard(double psi) { return {-std::sin(psi), std::cos(psi)}; }
 
 std::string fmt(double v, int precision = 3) {
   std::ostringstream os;
@@ -62,8 +62,9 @@ Pose2N Segment::pose_at(double ds) const {
   // p + sigma R starboard(psi), so p = c - sigma R starboard(psi) for every heading psi on it.
   const double sigma = turn_sign();
   const double psi = start.psi + sigma * ds / radius;
-  const Vec2N stb = starboard(psi);
-  return {centre.x - sigma * radius * stb.x, centre.y - sigma * radius * stb.y, wrap_pi(psi)};
+  const Eigen::Vector2d stb = starboard(psi);
+  return {centre_N.x() - sigma * radius * stb.x(), centre_N.y() - sigma * radius * stb.y(),
+          wrap_pi(psi)};
 }
 
 Path::Path(Pose2N start) : start_(start) { start_.psi = wrap_pi(start_.psi); }
@@ -104,9 +105,9 @@ Path& Path::arc(SegmentType type, double radius, double angle) {
   seg.start = end();
   seg.radius = radius;
   seg.length = angle * radius;
-  const Vec2N stb = starboard(seg.start.psi);
+  const Eigen::Vector2d stb = starboard(seg.start.psi);
   const double sigma = seg.turn_sign();
-  seg.centre = {seg.start.x + sigma * radius * stb.x, seg.start.y + sigma * radius * stb.y};
+  seg.centre_N = {seg.start.x + sigma * radius * stb.x(), seg.start.y + sigma * radius * stb.y()};
   seg.end = seg.pose_at(seg.length);
   push(seg);
   return *this;
@@ -180,7 +181,7 @@ struct RouteGeometry {
   std::vector<double> t_used, r_used;          // per waypoint: tangent length and radius used
 };
 
-void check_route_input(const std::vector<Vec2N>& waypoints, double radius) {
+void check_route_input(const std::vector<Eigen::Vector2d>& waypoints, double radius) {
   const std::size_t n = waypoints.size();
   if (n < 2) {
     throw PathError("a route needs at least 2 waypoints, got " + std::to_string(n),
@@ -190,20 +191,20 @@ void check_route_input(const std::vector<Vec2N>& waypoints, double radius) {
     throw PathError("turning radius must be finite and > 0 m, got " + fmt(radius), 0);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(waypoints[i].x) || !std::isfinite(waypoints[i].y)) {
+    if (!std::isfinite(waypoints[i].x()) || !std::isfinite(waypoints[i].y())) {
       throw PathError("waypoint " + std::to_string(i) + " is not finite", i);
     }
   }
 }
 
 // Legs.
-void route_legs(const std::vector<Vec2N>& waypoints, RouteGeometry& g) {
+void route_legs(const std::vector<Eigen::Vector2d>& waypoints, RouteGeometry& g) {
   const std::size_t nl = waypoints.size() - 1;
   g.leg_len.resize(nl);
   g.leg_psi.resize(nl);
   for (std::size_t j = 0; j < nl; ++j) {
-    const double dx = waypoints[j + 1].x - waypoints[j].x;
-    const double dy = waypoints[j + 1].y - waypoints[j].y;
+    const double dx = waypoints[j + 1].x() - waypoints[j].x();
+    const double dy = waypoints[j + 1].y() - waypoints[j].y();
     g.leg_len[j] = std::hypot(dx, dy);
     if (g.leg_len[j] < 1e-6) {
       throw PathError("waypoints " + std::to_string(j) + " and " + std::to_string(j + 1) +
@@ -302,9 +303,9 @@ void fit_corners(std::size_t n, double radius, double min_radius, RouteGeometry&
 }
 
 // Assemble: line to the first tangent point, arc, line, ...
-Path assemble_route(const std::vector<Vec2N>& waypoints, const RouteGeometry& g) {
+Path assemble_route(const std::vector<Eigen::Vector2d>& waypoints, const RouteGeometry& g) {
   const std::size_t n = waypoints.size();
-  Path path(Pose2N{waypoints[0].x, waypoints[0].y, g.leg_psi[0]});
+  Path path(Pose2N{waypoints[0].x(), waypoints[0].y(), g.leg_psi[0]});
   for (std::size_t j = 0; j + 1 < n; ++j) {
     const double t_start = (j >= 1) ? g.t_used[j] : 0.0;
     const double t_end = (j + 1 <= n - 2) ? g.t_used[j + 1] : 0.0;
@@ -320,7 +321,8 @@ Path assemble_route(const std::vector<Vec2N>& waypoints, const RouteGeometry& g)
 
 }  // namespace
 
-RoutePath build_route_path(const std::vector<Vec2N>& waypoints, double radius, double min_radius) {
+RoutePath build_route_path(const std::vector<Eigen::Vector2d>& waypoints, double radius,
+                           double min_radius) {
   check_route_input(waypoints, radius);
   const std::size_t n = waypoints.size();
   RouteGeometry g;
@@ -351,7 +353,7 @@ void PathTracker::reset() {
     tp_.path_heading = path_->start().psi;
     tp_.curvature = path_->segments().front().curvature();
   }
-  tp_.closest = {path_->start().x, path_->start().y};
+  tp_.closest_N = {path_->start().x, path_->start().y};
 }
 
 double PathTracker::progress_on(std::size_t k, double x, double y, int entering) {
@@ -361,17 +363,17 @@ double PathTracker::progress_on(std::size_t k, double x, double y, int entering)
            (y - seg.start.y) * std::sin(seg.start.psi);
   }
   const double sigma = seg.turn_sign();
-  const double dx = x - seg.centre.x;
-  const double dy = y - seg.centre.y;
+  const double dx = x - seg.centre_N.x();
+  const double dy = y - seg.centre_N.y();
   // Polar angle about the centre; at the centre itself it is undefined: keep the last one.
   double theta = arc_theta_;
   if (dx * dx + dy * dy > 1e-18) theta = std::atan2(dy, dx);
   if (entering > 0) {
-    const double th_s = std::atan2(seg.start.y - seg.centre.y, seg.start.x - seg.centre.x);
+    const double th_s = std::atan2(seg.start.y - seg.centre_N.y(), seg.start.x - seg.centre_N.x());
     if (dx * dx + dy * dy <= 1e-18) theta = th_s;
     arc_phi_ = wrap_pi(sigma * (theta - th_s));
   } else if (entering < 0) {
-    const double th_e = std::atan2(seg.end.y - seg.centre.y, seg.end.x - seg.centre.x);
+    const double th_e = std::atan2(seg.end.y - seg.centre_N.y(), seg.end.x - seg.centre_N.x());
     if (dx * dx + dy * dy <= 1e-18) theta = th_e;
     arc_phi_ = seg.angle() + wrap_pi(sigma * (theta - th_e));
   } else {
@@ -400,9 +402,9 @@ inline double track_on_segment(const Path& path, const Segment& seg, double tau,
     tau = (x_N - seg.start.x) * std::cos(seg.start.psi) +
           (y_N - seg.start.y) * std::sin(seg.start.psi);
     const Pose2N p = path.pose_at(tau);
-    const Vec2N stb = starboard(p.psi);
-    tp.xte = (x_N - p.x) * stb.x + (y_N - p.y) * stb.y;
-    tp.closest = {p.x, p.y};
+    const Eigen::Vector2d stb = starboard(p.psi);
+    tp.xte = (x_N - p.x) * stb.x() + (y_N - p.y) * stb.y();
+    tp.closest_N = {p.x, p.y};
     tp.path_heading = p.psi;
     tp.curvature = 0.0;
     s = tau;
@@ -413,9 +415,9 @@ inline double track_on_segment(const Path& path, const Segment& seg, double tau,
     const double ds =
         (x_N - seg.end.x) * std::cos(seg.end.psi) + (y_N - seg.end.y) * std::sin(seg.end.psi);
     const Pose2N p = path.pose_at(total + ds);
-    const Vec2N stb = starboard(p.psi);
-    tp.xte = (x_N - p.x) * stb.x + (y_N - p.y) * stb.y;
-    tp.closest = {p.x, p.y};
+    const Eigen::Vector2d stb = starboard(p.psi);
+    tp.xte = (x_N - p.x) * stb.x() + (y_N - p.y) * stb.y();
+    tp.closest_N = {p.x, p.y};
     tp.path_heading = p.psi;
     tp.curvature = 0.0;
     s = total + ds;
@@ -424,19 +426,19 @@ inline double track_on_segment(const Path& path, const Segment& seg, double tau,
     const double hi = last ? std::numeric_limits<double>::infinity() : seg.length;
     const double tc = std::clamp(tau, lo, hi);
     const Pose2N p = seg.pose_at(tc);
-    const Vec2N stb = starboard(seg.start.psi);
-    tp.xte = (x_N - seg.start.x) * stb.x + (y_N - seg.start.y) * stb.y;
-    tp.closest = {p.x, p.y};
+    const Eigen::Vector2d stb = starboard(seg.start.psi);
+    tp.xte = (x_N - seg.start.x) * stb.x() + (y_N - seg.start.y) * stb.y();
+    tp.closest_N = {p.x, p.y};
     tp.path_heading = seg.start.psi;
     tp.curvature = 0.0;
     s = seg.s0 + tc;
   } else {
     const double tc = std::clamp(tau, 0.0, seg.length);
     const Pose2N p = seg.pose_at(tc);
-    const double dist = std::hypot(x_N - seg.centre.x, y_N - seg.centre.y);
+    const double dist = std::hypot(x_N - seg.centre_N.x(), y_N - seg.centre_N.y());
     // Right arc: the centre is to starboard, so a point inside the circle is to starboard.
     tp.xte = seg.turn_sign() * (seg.radius - dist);
-    tp.closest = {p.x, p.y};
+    tp.closest_N = {p.x, p.y};
     tp.path_heading = p.psi;
     tp.curvature = seg.curvature();
     s = seg.s0 + tc;
@@ -451,7 +453,7 @@ const TrackPoint& PathTracker::update(double x_N, double y_N) {
   const double total = path_->length();
   if (segs.empty()) {
     tp_.finished = true;
-    tp_.closest = {path_->start().x, path_->start().y};
+    tp_.closest_N = {path_->start().x, path_->start().y};
     return tp_;
   }
   const std::size_t n = segs.size();

@@ -67,7 +67,7 @@ std::vector<QuayVisual> quay_visuals(const HarbourMap& map, double top_z_N, doub
   std::vector<QuayVisual> out;
   for (const auto& q : map.quays) {
     QuayVisual v;
-    for (const auto& p : q.vertices) v.outline_N.emplace_back(p.x, p.y);
+    for (const auto& p : q.vertices_N) v.outline_N.emplace_back(p);
     v.top_z_N = top_z_N;
     v.bottom_z_N = bottom_z_N;
     out.push_back(std::move(v));

@@ -1,5 +1,6 @@
 #include "usvsim/render/mesh.hpp"
 #include "usvsim/hydro/polygon.hpp"
+#include "usvsim/planar.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,7 @@ namespace {
 
 using hydro::signed_area;
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-}
+using usvsim::cross2;  // planar.hpp
 
 // A section prepared for joining: the polygon as given (first point not repeated), oriented
 // with positive area in (y, z); and for resampling, the same polygon starting at its lowest

@@ -159,6 +159,12 @@ void check_options(const RenderRunOptions& opts, const char* who) {
   if (!(opts.start >= 0.0)) throw std::invalid_argument(w + ": start must be >= 0");
   if (opts.duration && !(*opts.duration > 0.0))
     throw std::invalid_argument(w + ": duration must be > 0");
+  // A day of simulated time at the highest frame rate: the frame count stays far inside a long.
+  constexpr double kMaxFrames = 86400.0 * 240.0;
+  if (opts.duration && !(*opts.duration * opts.fps <= kMaxFrames))
+    throw std::invalid_argument(w + ": duration " + std::to_string(*opts.duration) + " s at " +
+                                std::to_string(opts.fps) + " frames/s is more than " +
+                                std::to_string(static_cast<long>(kMaxFrames)) + " frames");
   if (opts.mp4.empty() && opts.frames.empty())
     throw std::invalid_argument(w + ": nothing to write (no MP4 file, no frames folder)");
 }
@@ -201,6 +207,16 @@ std::vector<Eigen::Vector2d> history_before(FrameSource& src, Renderer& renderer
     renderer.record(in);  // nothing without charts
   }
   return track;
+}
+
+// The source ended before the first frame: no empty video is left behind, and the caller hears
+// why.
+[[noreturn]] void refuse_empty_clip(const RenderRunOptions& opts, double t_end) {
+  std::error_code ec;
+  if (!opts.mp4.empty()) std::filesystem::remove(opts.mp4, ec);
+  throw std::runtime_error("nothing rendered: the run ended at t = " + std::to_string(t_end) +
+                           " s, before the first frame at " + std::to_string(opts.start) +
+                           " s (--start)");
 }
 
 // The frame loop, the same for both sources.
@@ -278,6 +294,7 @@ RenderRunResult render_frames(const Model& model, FrameSource& src, const Render
   }
   if (pipelined && !direct) push(renderer.read_rgba_drain());
   if (enc) enc->close();
+  if (res.frames == 0) refuse_empty_clip(opts, src.time());
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

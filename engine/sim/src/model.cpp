@@ -153,6 +153,9 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
   }
 
   compile_guidance(spec, *m);
+  if (m->map) {
+    if (auto d = check_start_position(*m->map, spec.initial, m->start)) diags.push_back(*d);
+  }
   compile_allocation(spec, *m);
   check_thrusters_and_plugin(spec, *m, diags, top);
   if (!diags.empty()) throw ConfigError(std::move(diags));

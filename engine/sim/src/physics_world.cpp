@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -35,9 +36,15 @@ btMatrix3x3 bt_mat(const Eigen::Matrix3d& m) {
 
 constexpr double kMaxSpeed = 50.0;      // m/s
 constexpr double kMaxRate = 50.0;       // rad/s
-constexpr double kQuayThickness = 1.0;  // m
-constexpr double kQuayTop = -2.0;       // m (z_N, above the water)
-constexpr double kQuayBottom = 10.0;    // m (z_N, below)
+constexpr double kQuayThickness = 1.0;  // m, of the box behind each quay edge
+// The thinnest collision box: a quay thinner than this (a pier, a pontoon's edge) becomes a box
+// this thick centred on its land, so that one step of the hull cannot carry it through the
+// box, which Bullet would then resolve out of the far side. 0.25 m is twice the travel in one
+// step of the largest dt (0.02 s) at 6 m/s, twice the top speed of a harbour USV; the wall
+// moves out by at most half of it (12.5 cm) on either side.
+constexpr double kMinQuayThickness = 0.25;  // m
+constexpr double kQuayTop = -2.0;           // m (z_N, above the water)
+constexpr double kQuayBottom = 10.0;        // m (z_N, below)
 
 // The vessel's hydrostatics as load_vessel computed them (for env.fluid): the hull model uses
 // them, not computing them again.
@@ -169,7 +176,33 @@ struct PhysicsWorld::Impl {
     hull_shape->setMargin(0.01);
   }
 
-  // Quays: one static box per polygon edge, on the land side.
+  // The depth of land behind edge i of `poly` (along `nrm`, its normal towards the land), up to
+  // kQuayThickness: the least distance from points along the edge to the boundary beyond.
+  static double land_depth(const std::vector<Eigen::Vector2d>& poly, size_t i,
+                           const Eigen::Vector2d& nrm) {
+    const size_t n = poly.size();
+    const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
+    double depth = kQuayThickness;
+    for (const double f : {0.05, 0.275, 0.5, 0.725, 0.95}) {
+      const Eigen::Vector2d p = a + f * (b - a);
+      for (size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const Eigen::Vector2d q = poly[j], e = poly[(j + 1) % n] - q;
+        // p + s nrm = q + w e: Cramer's rule on [nrm, -e] [s, w]^T = q - p.
+        const double det = -nrm.x() * e.y() + nrm.y() * e.x();
+        if (std::abs(det) < 1e-12 * e.norm()) continue;  // parallel: no crossing
+        const Eigen::Vector2d r = q - p;
+        const double s_hit = (-r.x() * e.y() + r.y() * e.x()) / det;
+        const double w = (nrm.x() * r.y() - nrm.y() * r.x()) / det;
+        if (s_hit > 1e-9 && w >= 0.0 && w <= 1.0) depth = std::min(depth, s_hit);
+      }
+    }
+    return depth;
+  }
+
+  // Quays: one static box per polygon edge, on the land side: kQuayThickness deep, or as deep as
+  // the land behind the edge where it is thinner, and never thinner than kMinQuayThickness
+  // (centred on the land then).
   void add_quays(const QuayList& quays) {
     for (const auto& poly : quays) {
       const size_t n = poly.size();
@@ -183,9 +216,11 @@ struct PhysicsWorld::Impl {
         if (len < 1e-6) continue;
         const Eigen::Vector2d tan = d / len;
         const Eigen::Vector2d nrm = side * Eigen::Vector2d(-tan.y(), tan.x());  // towards the land
-        const Eigen::Vector2d c = 0.5 * (a + b) + 0.5 * kQuayThickness * nrm;
+        const double depth = land_depth(poly, i, nrm);
+        const double thickness = std::max(depth, kMinQuayThickness);
+        const Eigen::Vector2d c = 0.5 * (a + b) + 0.5 * depth * nrm;
         auto shape = std::make_unique<btBoxShape>(
-            btVector3(0.5 * len, 0.5 * kQuayThickness, 0.5 * (kQuayBottom - kQuayTop)));
+            btVector3(0.5 * len, 0.5 * thickness, 0.5 * (kQuayBottom - kQuayTop)));
         btTransform qt;
         qt.setIdentity();
         qt.setOrigin(btVector3(c.x(), c.y(), 0.5 * (kQuayTop + kQuayBottom)));

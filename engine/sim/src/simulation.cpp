@@ -106,11 +106,7 @@ struct Simulation::Impl {
     env.fluid = fluid_properties(spec.environment);
     QuayList quays;
     if (model->map) {
-      for (const auto& q : model->map->quays) {
-        std::vector<Eigen::Vector2d> poly;
-        for (const auto& v : q.vertices) poly.emplace_back(v.x, v.y);
-        quays.push_back(std::move(poly));
-      }
+      for (const auto& q : model->map->quays) quays.push_back(q.vertices_N);
     }
     InitialPose pose;
     pose.x_N = model->start.x;

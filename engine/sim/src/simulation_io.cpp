@@ -29,7 +29,8 @@ void write_path_files(const Model& m, const std::filesystem::path& dir) {
     std::ostringstream f;
     f << "polygon,x[m],y[m]\n";
     for (size_t q = 0; q < m.map->quays.size(); ++q) {
-      for (const auto& v : m.map->quays[q].vertices) f << q << ',' << v.x << ',' << v.y << '\n';
+      for (const auto& v : m.map->quays[q].vertices_N)
+        f << q << ',' << v.x() << ',' << v.y() << '\n';
     }
     write_file_checked(dir / "quays.csv", f.str());
   }

@@ -23,20 +23,22 @@
 #include <string>
 #include <vector>
 
-#include "usvsim/planar.hpp"  // Vec2N
+#include <Eigen/Core>
+
+#include "usvsim/planar.hpp"
 
 namespace usvsim {
 
 struct Polygon {
   std::string name;
-  std::vector<Vec2N> vertices;  // m, closed implicitly (last vertex joins the first)
+  std::vector<Eigen::Vector2d> vertices_N;  // m, in N; closed implicitly (last joins the first)
 };
 
 struct Route {
   std::string name;
   std::string description;
-  std::vector<Vec2N> waypoints;     // m
-  std::optional<double> speed;      // m/s, the route's default mission speed
+  std::vector<Eigen::Vector2d> waypoints_N;  // m
+  std::optional<double> speed;               // m/s, the route's default mission speed
   std::vector<int> waypoint_lines;  // 1-based line of each waypoint in the file (0 unknown)
 };
 
@@ -54,19 +56,19 @@ struct HarbourMap {
 
 // Geometry helpers (all in N, metres).
 // Even-odd point-in-polygon test (a point on an edge may count either way).
-[[nodiscard]] bool point_in_polygon(const Vec2N& p, const Polygon& poly);
+[[nodiscard]] bool point_in_polygon(const Eigen::Vector2d& p_N, const Polygon& poly);
 // Distance from p to the polygon's boundary (>= 0).
-[[nodiscard]] double distance_to_boundary(const Vec2N& p, const Polygon& poly);
-// Signed area (+ counter-clockwise in the (x north, y east) axes), m^2.
-[[nodiscard]] double signed_area(const Polygon& poly);
+[[nodiscard]] double distance_to_boundary(const Eigen::Vector2d& p_N, const Polygon& poly);
+// (The signed area of a polygon is hydro::signed_area of its vertices, usvsim/hydro/polygon.hpp.)
 
 struct QuayDistance {
   double distance = 0.0;  // m, to the nearest quay boundary; negative when p is inside a quay
                           // (infinite when the map has no quays)
   std::size_t quay = 0;   // index into HarbourMap::quays
-  Vec2N nearest;          // nearest point on that quay's boundary
+  Eigen::Vector2d nearest_N = Eigen::Vector2d::Zero();  // on that quay's boundary, in N
 };
-[[nodiscard]] QuayDistance distance_to_nearest_quay(const Vec2N& p, const HarbourMap& map);
+[[nodiscard]] QuayDistance distance_to_nearest_quay(const Eigen::Vector2d& p_N,
+                                                    const HarbourMap& map);
 
 // The clearance of a path from the quays (min_clearance, first_clearance_violation) is in
 // clearance.hpp, in the planning layer beside the path.

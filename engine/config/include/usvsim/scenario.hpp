@@ -8,6 +8,7 @@
 // error always names the file it is in.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -85,16 +86,11 @@ struct SensorSpec {
   double wave_filter_zeta = 0.1;   // -, notch depth: gain at the notch frequency
 };
 
-struct Waypoint {
-  double x = 0.0;  // m, north
-  double y = 0.0;  // m, east
-};
-
 struct MissionSpec {
   Diagnostic where;                          // file/line of the `mission` section
   std::optional<std::filesystem::path> map;  // harbour map file (quays, named routes)
   std::string route;                         // route name in the map
-  std::vector<Waypoint> waypoints;           // explicit route (instead of `route`)
+  std::vector<Eigen::Vector2d> waypoints;    // m, in N: explicit route (instead of `route`)
   double speed = 1.4;                        // m/s, mission speed (paper: 1.4 m/s)
   std::optional<double> turning_radius;      // m; nullopt = auto (rule in path.hpp)
   double arrival_tolerance = 2.0;            // m
@@ -109,6 +105,7 @@ struct InitialSpec {
   std::optional<double> x, y;         // m; default: the first waypoint (or 0, 0)
   std::optional<double> heading_deg;  // deg; default: the path's initial heading (or 0)
   double speed = 0.0;                 // m/s, initial surge speed
+  Diagnostic where;                   // file/line of `initial.x` (else `y`, else the section)
 };
 
 struct GuidanceSpec {

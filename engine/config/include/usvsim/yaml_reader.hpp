@@ -144,8 +144,9 @@ class MapReader {
 };
 
 // Why `s` cannot be a string value (file names, CSV fields, telemetry headers are made from
-// them): a NUL or another control character (tab and line breaks allowed), or bytes that are not
-// valid UTF-8; nullopt when it is fine.
+// them): a NUL or another control character, C0 (U+0000..U+001F but tab and line breaks, and
+// U+007F) or C1 (U+0080..U+009F, NEL U+0085 among them), or bytes that are not valid UTF-8;
+// nullopt when it is fine.
 std::optional<std::string> string_value_problem(std::string_view s);
 
 // Helper for numeric scalars outside maps (list entries).

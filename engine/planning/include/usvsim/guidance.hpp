@@ -129,17 +129,17 @@ struct GuidanceInput {
 };
 
 struct GuidanceOutput {
-  double psi_ref = 0.0;              // rad, heading setpoint, in [-pi, pi)
-  double u_ref = 0.0;                // m/s, surge-speed setpoint
-  double lateral_offset_ref = 0.0;   // m, lateral-offset setpoint (always 0)
-  double l1_distance = 0.0;          // m, L1_eff used this update
-  double eta = 0.0;                  // rad, course to line-of-sight angle (+ starboard)
-  double a_lat_cmd = 0.0;            // m/s^2, l1 lateral acceleration command (+ starboard)
-  double course = 0.0;               // rad, course over ground used (= psi when slow)
-  double course_ref = 0.0;           // rad, l1: desired course chi_d; pursuit: the bearing
-  double drift = 0.0;                // rad, filtered drift angle beta (course - heading)
-  double ground_speed = 0.0;         // m/s
-  Vec2N ref_point;                   // the L1 reference point
+  double psi_ref = 0.0;             // rad, heading setpoint, in [-pi, pi)
+  double u_ref = 0.0;               // m/s, surge-speed setpoint
+  double lateral_offset_ref = 0.0;  // m, lateral-offset setpoint (always 0)
+  double l1_distance = 0.0;         // m, L1_eff used this update
+  double eta = 0.0;                 // rad, course to line-of-sight angle (+ starboard)
+  double a_lat_cmd = 0.0;           // m/s^2, l1 lateral acceleration command (+ starboard)
+  double course = 0.0;              // rad, course over ground used (= psi when slow)
+  double course_ref = 0.0;          // rad, l1: desired course chi_d; pursuit: the bearing
+  double drift = 0.0;               // rad, filtered drift angle beta (course - heading)
+  double ground_speed = 0.0;        // m/s
+  Eigen::Vector2d ref_point_N = Eigen::Vector2d::Zero();  // the L1 reference point
   double ref_s = 0.0;                // m, its arc length on the (extended) path
   bool ref_held = false;             // the fold rule held the reference point short of L1_eff
   double lookahead_curvature = 0.0;  // 1/m, kappa_max used for u_ref

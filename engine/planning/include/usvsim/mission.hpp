@@ -23,13 +23,13 @@ struct MissionOverrides {
 };
 
 struct ResolvedMission {
-  std::optional<HarbourMap> map;   // the mission's map, if it names one (and it loaded)
-  std::string route_name;          // the map route ("" for explicit waypoints)
-  std::vector<Vec2N> waypoints;    // m, N frame
-  double speed = 0.0;              // m/s, the mission speed used
-  double turning_radius = 0.0;     // m, the radius the route was filleted with
-  std::string radius_rule;         // "scenario turning_radius" | "given" | "auto: ..."
-  std::optional<RoutePath> route;  // nullopt with fewer than 2 waypoints or on an error
+  std::optional<HarbourMap> map;             // the mission's map, if it names one (and it loaded)
+  std::string route_name;                    // the map route ("" for explicit waypoints)
+  std::vector<Eigen::Vector2d> waypoints_N;  // m
+  double speed = 0.0;                        // m/s, the mission speed used
+  double turning_radius = 0.0;               // m, the radius the route was filleted with
+  std::string radius_rule;                   // "scenario turning_radius" | "given" | "auto: ..."
+  std::optional<RoutePath> route;            // nullopt with fewer than 2 waypoints or on an error
   // The quay-clearance problem, if any (also appended to the diagnostics when
   // clearance_is_error): the first waypoint on land or the first point of the path too close.
   std::optional<Diagnostic> clearance_problem;
@@ -43,5 +43,13 @@ struct ResolvedMission {
                                               std::vector<Diagnostic>& diags,
                                               const MissionOverrides& overrides = {},
                                               bool clearance_is_error = true);
+
+// A start position on land: the scenario's `initial` x, y (where given; the path's start
+// fills in the other) inside a quay polygon of the mission's map. The diagnostic is at the
+// `initial` key. nullopt when the start is in the water or no `initial` position is given (a
+// path start on land is its first waypoint's problem, which resolve_mission reports).
+[[nodiscard]] std::optional<Diagnostic> check_start_position(const HarbourMap& map,
+                                                             const InitialSpec& initial,
+                                                             const Pose2N& start);
 
 }  // namespace usvsim

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "usvsim/planar.hpp"  // Vec2N, Pose2N, wrap_pi, wrap_2pi
+#include "usvsim/planar.hpp"  // Pose2N, wrap_pi, wrap_2pi
 
 namespace usvsim {
 
@@ -27,12 +27,12 @@ const char* segment_type_name(SegmentType type);
 
 struct Segment {
   SegmentType type = SegmentType::Line;
-  Pose2N start;         // pose at the segment start
-  Pose2N end;           // pose at the segment end
-  double length = 0.0;  // m, arc length of the segment (> 0)
-  double s0 = 0.0;      // m, path arc length at the segment start
-  Vec2N centre;         // arcs: centre of the circle (lines: unused, 0)
-  double radius = 0.0;  // m, arcs: circle radius (lines: 0)
+  Pose2N start;                                        // pose at the segment start
+  Pose2N end;                                          // pose at the segment end
+  double length = 0.0;                                 // m, arc length of the segment (> 0)
+  double s0 = 0.0;                                     // m, path arc length at the segment start
+  Eigen::Vector2d centre_N = Eigen::Vector2d::Zero();  // arcs: the circle's centre (lines: 0)
+  double radius = 0.0;                                 // m, arcs: circle radius (lines: 0)
 
   // +1 right arc, -1 left arc, 0 line.
   [[nodiscard]] double turn_sign() const;
@@ -141,8 +141,8 @@ struct RoutePath {
 // affected corner is reduced, with a warning naming the waypoint. Throws PathError for:
 // fewer than 2 waypoints, non-finite coordinates, coincident consecutive waypoints, a
 // reversal (|turn| within 1e-6 rad of 180 degrees), or a reduced radius below `min_radius`.
-[[nodiscard]] RoutePath build_route_path(const std::vector<Vec2N>& waypoints, double radius,
-                                         double min_radius = 0.5);
+[[nodiscard]] RoutePath build_route_path(const std::vector<Eigen::Vector2d>& waypoints_N,
+                                         double radius, double min_radius = 0.5);
 
 // ---------------------------------------------------------------------------------------
 // Cross-track error with progress tracking.
@@ -160,15 +160,15 @@ struct TrackerParams {
 };
 
 struct TrackPoint {
-  double xte = 0.0;             // m, signed distance to the path, + to starboard of it
-  double s = 0.0;               // m, along-track arc length of the closest point (< 0 before
-                                // the start, > length after the end: the ends extend straight)
-  double path_heading = 0.0;    // rad, path tangent heading at the closest point
-  double curvature = 0.0;       // 1/m, signed path curvature there (+ right turn)
-  Vec2N closest;                // closest point (foot of the normal through the vessel)
-  std::size_t segment = 0;      // index of the current segment
-  double distance_to_go = 0.0;  // m, length - s (>= 0)
-  bool finished = false;        // latched once the end is reached
+  double xte = 0.0;           // m, signed distance to the path, + to starboard of it
+  double s = 0.0;             // m, along-track arc length of the closest point (< 0 before
+                              // the start, > length after the end: the ends extend straight)
+  double path_heading = 0.0;  // rad, path tangent heading at the closest point
+  double curvature = 0.0;     // 1/m, signed path curvature there (+ right turn)
+  Eigen::Vector2d closest_N = Eigen::Vector2d::Zero();  // closest point (foot of the normal)
+  std::size_t segment = 0;                              // index of the current segment
+  double distance_to_go = 0.0;                          // m, length - s (>= 0)
+  bool finished = false;                                // latched once the end is reached
 };
 
 // Stateful closest-point tracker, one per run. Progress is a continuous parameter along the

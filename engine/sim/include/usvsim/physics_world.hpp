@@ -20,8 +20,10 @@
 //
 // Quays: each polygon of quays_N (x north, y east, closed implicitly, land inside) becomes one
 // static box per edge (1 m thick, on the land side of the edge, from 2 m above the water to
-// 10 m below). The vessel's collision shape is the convex hull of its sections. A collision is
-// counted each time the vessel comes into contact with a quay (contact begins).
+// 10 m below; as thick as the land behind the edge where that is thinner, but at least 0.25 m,
+// centred on the land, so that a thin pier is still a wall). The vessel's collision shape is the
+// convex hull of its sections. A collision is counted each time the vessel comes into contact with
+// a quay (contact begins).
 #pragma once
 
 #include <Eigen/Core>
@@ -153,8 +155,8 @@ class PhysicsWorld {
   [[nodiscard]] const hydro::HullModel& hull() const;
   [[nodiscard]] const hydro::HullDiagnostics& hull_diagnostics() const;  // of the last step
   [[nodiscard]] const hydro::Wrench& applied_wrench() const;  // last scaled wrench (CG, B)
-  // The force terms of the step (engine/sim/src/force_terms.hpp), in the order of their sum, and each
-  // one's wrench of the last step (about the CG, in B, before the added-mass scaling).
+  // The force terms of the step (engine/sim/src/force_terms.hpp), in the order of their sum, and
+  // each one's wrench of the last step (about the CG, in B, before the added-mass scaling).
   [[nodiscard]] static std::span<const std::string_view> force_term_names();
   [[nodiscard]] const hydro::Wrench& force_term(size_t i) const;
 

@@ -1,0 +1,2 @@
+base: base.yaml
+name: "nel\u0085name"

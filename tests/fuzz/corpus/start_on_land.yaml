@@ -1,0 +1,3 @@
+base: base.yaml
+name: land
+initial: {x: -20, y: 100}
