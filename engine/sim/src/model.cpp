@@ -196,11 +196,7 @@ void compile_controller_constants(Model& m) {
 void compile_physics(Model& m, std::vector<Diagnostic>& diags, const Diagnostic& top) {
   QuayList quays;
   if (m.map) {
-    for (const auto& q : m.map->quays) {
-      std::vector<Eigen::Vector2d> poly;
-      for (const auto& v : q.vertices) poly.emplace_back(v.x, v.y);
-      quays.push_back(std::move(poly));
-    }
+    for (const auto& q : m.map->quays) quays.push_back(q.vertices_N);
   }
   try {
     m.physics = std::make_shared<const PhysicsModel>(m.vessel, m.fluid, quays);
@@ -236,6 +232,9 @@ std::shared_ptr<const Model> compile(const ScenarioSpec& spec) {
   }
 
   compile_guidance(spec, *m);
+  if (m->map) {
+    if (auto d = check_start_position(*m->map, spec.initial, m->start)) diags.push_back(*d);
+  }
   compile_allocation(spec, *m);
   check_thrusters_and_plugin(spec, *m, diags, top);
   if (diags.empty()) compile_physics(*m, diags, top);
