@@ -9,20 +9,10 @@
 
 namespace usvsim::hydro {
 
-using detail::bad;
 using detail::require_positive;
 
 void validate(const CurrentSpec& spec) {
-  detail::require_nonneg("CurrentSpec.speed", spec.speed,
-                         "current speed must be a finite number >= 0 m/s");
-  detail::require_direction("CurrentSpec.from_deg", spec.from_deg);
-  if (spec.profile != CurrentSpec::Profile::Uniform &&
-      spec.profile != CurrentSpec::Profile::Linear &&
-      spec.profile != CurrentSpec::Profile::PowerLaw) {
-    bad("CurrentSpec.profile", static_cast<double>(spec.profile), "unknown profile");
-  }
-  require_positive("CurrentSpec.reference_depth", spec.reference_depth,
-                   "profile reference depth must be a finite number > 0 m");
+  check_fields(kCurrentSpecFields, spec);
   require_positive("CurrentSpec.exponent", spec.exponent,
                    "power-law exponent must be a finite number > 0");
 }

@@ -13,12 +13,7 @@ using detail::require_nonneg;
 using detail::require_positive;
 
 void validate(const WindSpec& spec) {
-  require_nonneg("WindSpec.speed", spec.speed, "wind speed must be a finite number >= 0 m/s");
-  detail::require_direction("WindSpec.from_deg", spec.from_deg);
-  require_nonneg("WindSpec.gust_sigma", spec.gust_sigma,
-                 "gust standard deviation must be a finite number >= 0 m/s");
-  require_positive("WindSpec.gust_tau", spec.gust_tau,
-                   "gust correlation time must be a finite number > 0 s");
+  check_fields(kWindSpecFields, spec);
   require_positive("WindSpec.air_density", spec.air_density,
                    "air density must be a finite number > 0");
 }

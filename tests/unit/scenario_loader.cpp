@@ -202,13 +202,13 @@ TEST_F(ScenarioLoader, GuidanceKeysParse) {
       write("g.yaml", valid("guidance:\n  law: pursuit\n  crab: false\n  l1_period: 15\n"
                             "  crab_filter_time: 0.5\n  heading_lead_time: 0\n")));
   EXPECT_EQ(spec.guidance.law, usvsim::GuidanceLawKind::pursuit);
-  EXPECT_FALSE(spec.guidance.crab);
-  EXPECT_DOUBLE_EQ(spec.guidance.l1_period, 15.0);
+  EXPECT_FALSE(spec.guidance.crab_compensation);
+  EXPECT_DOUBLE_EQ(spec.guidance.period, 15.0);
   EXPECT_DOUBLE_EQ(spec.guidance.crab_filter_time, 0.5);
   EXPECT_DOUBLE_EQ(spec.guidance.heading_lead_time, 0.0);
   const auto dflt = usvsim::load_scenario(write("d.yaml", valid()));
   EXPECT_EQ(dflt.guidance.law, usvsim::GuidanceLawKind::l1);  // documented defaults
-  EXPECT_TRUE(dflt.guidance.crab);
+  EXPECT_TRUE(dflt.guidance.crab_compensation);
 }
 TEST_F(ScenarioLoader, GuidanceCrabNotABoolean) {
   expect_error(valid("guidance:\n  crab: sometimes\n"), 8, "guidance.crab", "true or false");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "usvsim/scenario_fields.hpp"
 #include "usvsim/yaml_reader.hpp"
 
 namespace usvsim {
@@ -15,50 +16,18 @@ constexpr int kMaxBaseDepth = 8;
 // defaults) as the defaults for this file, so a layered file only states what it changes.
 
 void read_simulation(MapReader m, SimulationSpec& s) {
-  s.dt = m.number("dt", s.dt, Range::closed(0.001, 0.02, "s"));
-  s.duration = m.number("duration", s.duration,
-                        Range{.lo = 0.0, .hi = 86400.0, .lo_inclusive = false, .unit = "s"});
-  s.stop_at_path_end = m.boolean("stop_at_path_end", s.stop_at_path_end);
-  s.controller_period =
-      m.number("controller_period", s.controller_period, Range::closed(0.001, 1.0, "s"));
+  read_fields(m, kSimulationFields, s);
   m.finish();
 }
 
-const std::vector<std::pair<std::string, hydro::SpectrumKind>> kSpectra = {
-    {"none", hydro::SpectrumKind::None},
-    {"pierson-moskowitz", hydro::SpectrumKind::PiersonMoskowitz},
-    {"jonswap", hydro::SpectrumKind::Jonswap}};
-
-std::string spectrum_name(hydro::SpectrumKind k) {
-  for (const auto& [n, v] : kSpectra) {
-    if (v == k) return n;
-  }
-  return "?";
-}
-
 void read_waves(MapReader m, WavesSpec& w, double gravity) {
-  w.spectrum = m.choice_of<hydro::SpectrumKind>("spectrum", w.spectrum, kSpectra);
-  if (auto v = m.optional_integer("sea_state", 0, 6)) w.sea_state = static_cast<int>(*v);
-  if (auto v = m.optional_number("hs", Range::closed(0.0, hydro::kMaxSignificantWaveHeight, "m")))
-    w.hs = *v;
-  if (auto v =
-          m.optional_number("tp", Range{.lo = 0.0, .hi = 30.0, .lo_inclusive = false, .unit = "s"}))
-    w.tp = *v;
-  if (auto v = m.optional_number("wind_speed", Range::closed(0.0, 40.0, "m/s at 19.5 m")))
-    w.wind_speed = *v;
-  w.gamma = m.number("gamma", w.gamma, Range::closed(1.0, 7.0, "-"));
-  w.from_deg = m.number("from_deg", w.from_deg,
-                        Range{.lo = 0.0, .hi = 360.0, .hi_inclusive = false, .unit = "deg"});
-  w.spreading_s = m.number("spreading_s", w.spreading_s,
-                           Range::closed(0.0, hydro::kMaxSpreadingExponent, "cos-2s exponent"));
-  w.components =
-      static_cast<int>(m.integer("components", w.components, 1, hydro::kMaxWaveComponents));
+  read_fields(m, kWavesFields, w);
   if (m.has("gamma") && w.spectrum != hydro::SpectrumKind::Jonswap) {
-    m.error("gamma",
-            "only applies to spectrum: jonswap (spectrum is " + spectrum_name(w.spectrum) + ")");
+    m.error("gamma", "only applies to spectrum: jonswap (spectrum is " +
+                         std::string(to_string(w.spectrum)) + ")");
   }
   if (w.spectrum != hydro::SpectrumKind::None && !w.sea_state && !w.hs && !w.wind_speed) {
-    m.error("", "spectrum " + spectrum_name(w.spectrum) +
+    m.error("", "spectrum " + std::string(to_string(w.spectrum)) +
                     " needs one of sea_state (0..6), hs (m) or wind_speed (m/s)");
   } else if (!m.file().has_errors()) {
     // The physical limits of the sea these values make (hydro/waves.hpp: Hs <= 20 m whatever
@@ -77,36 +46,18 @@ void read_waves(MapReader m, WavesSpec& w, double gravity) {
   m.finish();
 }
 
-void read_current(MapReader m, CurrentSpecY& c) {
-  c.speed = m.number("speed", c.speed, Range::closed(0.0, 5.0, "m/s"));
-  c.from_deg = m.number("from_deg", c.from_deg,
-                        Range{.lo = 0.0, .hi = 360.0, .hi_inclusive = false, .unit = "deg"});
-  c.profile = m.choice_of<hydro::CurrentSpec::Profile>(
-      "profile", c.profile,
-      {{"uniform", hydro::CurrentSpec::Profile::Uniform},
-       {"linear", hydro::CurrentSpec::Profile::Linear},
-       {"power-law", hydro::CurrentSpec::Profile::PowerLaw}});
-  c.reference_depth = m.number("reference_depth", c.reference_depth, Range::positive("m"));
+void read_current(MapReader m, hydro::CurrentSpec& c) {
+  read_fields(m, hydro::kCurrentSpecFields, c);
   m.finish();
 }
 
-void read_wind(MapReader m, WindSpecY& w) {
-  w.speed = m.number("speed", w.speed, Range::closed(0.0, 40.0, "m/s"));
-  w.from_deg = m.number("from_deg", w.from_deg,
-                        Range{.lo = 0.0, .hi = 360.0, .hi_inclusive = false, .unit = "deg"});
-  w.gust_sigma = m.number("gust_sigma", w.gust_sigma, Range::closed(0.0, 20.0, "m/s"));
-  w.gust_tau = m.number("gust_tau", w.gust_tau, Range::positive("s"));
+void read_wind(MapReader m, hydro::WindSpec& w) {
+  read_fields(m, hydro::kWindSpecFields, w);
   m.finish();
 }
 
 void read_environment(MapReader m, EnvironmentSpec& e) {
-  e.water_density =
-      m.number("water_density", e.water_density, Range::closed(900.0, 1100.0, "kg/m^3"));
-  e.kinematic_viscosity =
-      m.number("kinematic_viscosity", e.kinematic_viscosity,
-               Range{.lo = 0.0, .hi = 1e-4, .lo_inclusive = false, .unit = "m^2/s"});
-  e.air_density = m.number("air_density", e.air_density, Range::closed(0.5, 2.0, "kg/m^3"));
-  e.gravity = m.number("gravity", e.gravity, Range::closed(9.7, 9.9, "m/s^2"));
+  read_fields(m, kEnvironmentFields, e);
   read_waves(m.map("waves"), e.waves, e.gravity);
   read_current(m.map("current"), e.current);
   read_wind(m.map("wind"), e.wind);
@@ -114,15 +65,7 @@ void read_environment(MapReader m, EnvironmentSpec& e) {
 }
 
 void read_sensors(MapReader m, SensorSpec& s) {
-  s.position_sigma = m.number("position_sigma", s.position_sigma, Range::closed(0.0, 10.0, "m"));
-  s.heading_sigma_deg =
-      m.number("heading_sigma_deg", s.heading_sigma_deg, Range::closed(0.0, 10.0, "deg"));
-  s.velocity_sigma = m.number("velocity_sigma", s.velocity_sigma, Range::closed(0.0, 2.0, "m/s"));
-  s.yaw_rate_sigma = m.number("yaw_rate_sigma", s.yaw_rate_sigma, Range::closed(0.0, 1.0, "rad/s"));
-  s.wave_filter_omega =
-      m.number("wave_filter_omega", s.wave_filter_omega, Range::closed(0.0, 10.0, "rad/s"));
-  s.wave_filter_zeta =
-      m.number("wave_filter_zeta", s.wave_filter_zeta, Range::closed(0.0, 1.0, ""));
+  read_fields(m, kSensorFields, s);
   m.finish();
 }
 
@@ -221,29 +164,12 @@ void read_mission(MapReader m, MissionSpec& ms) {
 }
 
 void read_initial(MapReader m, InitialSpec& s) {
-  if (auto v = m.optional_number("x", Range::any("m"))) s.x = *v;
-  if (auto v = m.optional_number("y", Range::any("m"))) s.y = *v;
-  if (auto v = m.optional_number("heading_deg", Range::closed(-360.0, 360.0, "deg")))
-    s.heading_deg = *v;
-  s.speed = m.number("speed", s.speed, Range::closed(-3.0, 10.0, "m/s"));
+  read_fields(m, kInitialFields, s);
   m.finish();
 }
 
-void read_guidance(MapReader m, GuidanceSpec& g) {
-  const std::string law = m.choice("law", std::string(to_string(g.law)), {"l1", "pursuit"});
-  g.law = law == "pursuit" ? GuidanceLawKind::pursuit : GuidanceLawKind::l1;
-  g.l1_period = m.number("l1_period", g.l1_period, Range::closed(1.0, 200.0, "s"));
-  g.l1_damping = m.number("l1_damping", g.l1_damping, Range::closed(0.1, 2.0, "-"));
-  g.min_l1_distance = m.number("min_l1_distance", g.min_l1_distance, Range::positive("m"));
-  g.corner_lateral_accel =
-      m.number("corner_lateral_accel", g.corner_lateral_accel, Range::positive("m/s^2"));
-  g.min_speed_fraction =
-      m.number("min_speed_fraction", g.min_speed_fraction, Range::closed(0.05, 1.0, "-"));
-  g.crab = m.boolean("crab", g.crab);
-  g.crab_filter_time =
-      m.number("crab_filter_time", g.crab_filter_time, Range::closed(0.0, 60.0, "s"));
-  g.heading_lead_time =
-      m.number("heading_lead_time", g.heading_lead_time, Range::closed(0.0, 10.0, "s"));
+void read_guidance(MapReader m, GuidanceParams& g) {
+  read_fields(m, kGuidanceFields, g);
   m.finish();
 }
 
@@ -288,31 +214,13 @@ void read_controller(MapReader m, std::optional<ControllerSpec>& out) {
 }
 
 void read_allocation(MapReader m, AllocationSpec& a) {
-  const char* names[] = {"paper", "exact", "none"};
-  const std::string mixer =
-      m.choice("mixer", names[static_cast<int>(a.mixer)], {"paper", "exact", "none"});
-  a.mixer = mixer == "exact"  ? MixerChoice::Exact
-            : mixer == "none" ? MixerChoice::None
-                              : MixerChoice::Paper;
-  a.delay_compensation = m.boolean("delay_compensation", a.delay_compensation);
-  if (m.has("tau_d")) {
-    auto v = m.number_list("tau_d", 3, Range::closed(0.0, 5.0, "s"), false);
-    if (v.size() == 3) a.tau_d = {v[0], v[1], v[2]};
-  }
-  a.lead_ratio = m.number("lead_ratio", a.lead_ratio, Range::closed(1.0, 10.0, "-"));
-  if (m.has("weights")) {
-    auto v = m.number_list("weights", 3, Range::positive("1/N, 1/N, 1/(N m)"), false);
-    if (v.size() == 3) a.weights = {v[0], v[1], v[2]};
-  }
+  read_fields(m, kAllocationFields, a);
   m.finish();
 }
 
 void read_thrust_program(MapReader m, std::optional<ThrustProgram>& out) {
   ThrustProgram p = out.value_or(ThrustProgram{});
-  p.interpolation =
-      m.choice_of<ThrustProgram::Interpolation>("interpolation", p.interpolation,
-                                                {{"step", ThrustProgram::Interpolation::step},
-                                                 {"linear", ThrustProgram::Interpolation::linear}});
+  p.interpolation = m.enum_choice("interpolation", p.interpolation);
   if (m.has("commands")) {
     YAML::Node cmds = m.raw("commands");
     p.commands.clear();

@@ -181,20 +181,13 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::describe() const {
-  std::ostringstream os;
-  os << "a number";
-  const bool has_lo = std::isfinite(lo);
-  const bool has_hi = std::isfinite(hi);
-  if (has_lo && has_hi) {
-    os << " in " << (lo_inclusive ? '[' : '(') << format_number(lo) << ", " << format_number(hi)
-       << (hi_inclusive ? ']' : ')');
-  } else if (has_lo) {
-    os << (lo_inclusive ? " >= " : " > ") << format_number(lo);
-  } else if (has_hi) {
-    os << (hi_inclusive ? " <= " : " < ") << format_number(hi);
-  }
-  if (!unit.empty()) os << " (" << unit << ")";
-  return os.str();
+  return hydro::describe_bounds(
+      hydro::Bounds{.lo = lo, .hi = hi, .lo_open = !lo_inclusive, .hi_open = !hi_inclusive}, unit);
+}
+
+Range to_range(const hydro::Bounds& b, std::string_view unit) {
+  return Range{
+      .lo = b.lo, .hi = b.hi, .lo_inclusive = !b.lo_open, .hi_inclusive = !b.hi_open, .unit = unit};
 }
 
 MapReader::MapReader(YamlFile& file, const YAML::Node& node, std::string key_path,

@@ -19,21 +19,14 @@ void require(bool ok, const char* name, const char* form) {
   if (!ok) throw std::invalid_argument(std::string("guidance: ") + name + " must be " + form);
 }
 
+// The scenario keys' bounds (kGuidanceFields), then the members the scenario does not set.
 void check(const GuidanceParams& p, double mission_speed) {
   const auto finite = [](double v) { return std::isfinite(v); };
   require(finite(mission_speed) && mission_speed > 0.0, "mission_speed", "> 0 m/s");
-  require(finite(p.period) && p.period > 0.0, "period", "> 0 s");
-  require(finite(p.damping) && p.damping > 0.0, "damping", "> 0");
-  require(finite(p.min_l1) && p.min_l1 > 0.0, "min_l1", "> 0 m");
+  hydro::check_fields(kGuidanceFields, p);
   require(finite(p.max_intercept_deg) && p.max_intercept_deg > 0.0 && p.max_intercept_deg <= 90.0,
           "max_intercept_deg", "in (0, 90] deg");
-  require(finite(p.corner_lateral_accel) && p.corner_lateral_accel > 0.0, "corner_lateral_accel",
-          "> 0 m/s^2");
-  require(finite(p.min_speed_fraction) && p.min_speed_fraction > 0.0 && p.min_speed_fraction <= 1.0,
-          "min_speed_fraction", "in (0, 1]");
   require(finite(p.lookahead_time) && p.lookahead_time >= 0.0, "lookahead_time", ">= 0 s");
-  require(finite(p.crab_filter_time) && p.crab_filter_time >= 0.0, "crab_filter_time", ">= 0 s");
-  require(finite(p.heading_lead_time) && p.heading_lead_time >= 0.0, "heading_lead_time", ">= 0 s");
   require(finite(p.max_course_lead_deg) && p.max_course_lead_deg > 0.0 &&
               p.max_course_lead_deg <= 180.0,
           "max_course_lead_deg", "in (0, 180] deg");

@@ -28,14 +28,8 @@ void compile_environment(const ScenarioSpec& spec, Model& model, std::vector<Dia
   } catch (const std::exception& e) {
     diags.push_back(at(top, std::string("environment.waves: ") + e.what()));
   }
-  m->current.speed = spec.environment.current.speed;
-  m->current.from_deg = spec.environment.current.from_deg;
-  m->current.reference_depth = spec.environment.current.reference_depth;
-  m->current.profile = spec.environment.current.profile;
-  m->wind.speed = spec.environment.wind.speed;
-  m->wind.from_deg = spec.environment.wind.from_deg;
-  m->wind.gust_sigma = spec.environment.wind.gust_sigma;
-  m->wind.gust_tau = spec.environment.wind.gust_tau;
+  m->current = spec.environment.current;
+  m->wind = spec.environment.wind;
   m->wind.air_density = spec.environment.air_density;
 }
 
@@ -43,15 +37,7 @@ void compile_environment(const ScenarioSpec& spec, Model& model, std::vector<Dia
 // heading north.
 void compile_guidance(const ScenarioSpec& spec, Model& model) {
   Model* m = &model;
-  m->guidance.law = spec.guidance.law;
-  m->guidance.period = spec.guidance.l1_period;
-  m->guidance.damping = spec.guidance.l1_damping;
-  m->guidance.min_l1 = spec.guidance.min_l1_distance;
-  m->guidance.corner_lateral_accel = spec.guidance.corner_lateral_accel;
-  m->guidance.min_speed_fraction = spec.guidance.min_speed_fraction;
-  m->guidance.crab_compensation = spec.guidance.crab;
-  m->guidance.crab_filter_time = spec.guidance.crab_filter_time;
-  m->guidance.heading_lead_time = spec.guidance.heading_lead_time;
+  m->guidance = spec.guidance;
   if (spec.mission) m->guidance.tracker.end_tolerance = spec.mission->arrival_tolerance;
 
   Pose2N start;

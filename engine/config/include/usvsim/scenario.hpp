@@ -1,5 +1,6 @@
-// ScenarioSpec mirrors the scenario YAML one to one (documented key by key in
-// scenarios/README.md). Loading is strict: unknown keys, wrong types, missing required
+// ScenarioSpec mirrors the scenario YAML one to one (the keys of each section are the field
+// tables of scenario_fields.hpp and the hydro headers, from which scenarios/README.md's key
+// tables are generated). Loading is strict: unknown keys, wrong types, missing required
 // fields and out-of-range values are errors naming file, line, column and the expected form.
 //
 // Layering: a scenario may name a `base:` scenario file; the base is loaded first and the
@@ -12,77 +13,68 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "usvsim/diagnostic.hpp"
-#include "usvsim/guidance_kind.hpp"
+#include "usvsim/guidance_params.hpp"
 #include "usvsim/hydro/current.hpp"
 #include "usvsim/hydro/vessel.hpp"
 #include "usvsim/hydro/waves.hpp"
+#include "usvsim/hydro/wind.hpp"
 
 namespace usvsim {
 
+// Units, bounds and docs of the members: kSimulationFields (scenario_fields.hpp), likewise
+// for the other sections.
 struct SimulationSpec {
-  double dt = 0.01;                 // s, physics step, [0.001, 0.02]
-  double duration = 600.0;          // s, maximum simulated time
-  bool stop_at_path_end = true;     // end the run when the path is completed
-  double controller_period = 0.05;  // s, controller (and sensor) period, multiple of dt
+  double dt = 0.01;
+  double duration = 600.0;
+  bool stop_at_path_end = true;
+  double controller_period = 0.05;
 };
 
+// The scenario's form of a sea (Hs from hs or a sea state, or the wind form), resolved by
+// to_wave_spec; the members' defaults are hydro::WaveSpec's.
 struct WavesSpec {
-  hydro::SpectrumKind spectrum = hydro::SpectrumKind::None;  // none | pierson-moskowitz | jonswap
-  std::optional<int> sea_state;      // Douglas 0..6 -> Hs at the top of the band
-  std::optional<double> hs;          // m, overrides sea_state
-  std::optional<double> tp;          // s, peak period (default from the spectrum's rule)
-  std::optional<double> wind_speed;  // m/s at 19.5 m, Pierson-Moskowitz wind form
-  double gamma = 3.3;                // JONSWAP peak enhancement, >= 1
-  double from_deg = 0.0;             // deg, direction the waves come from, [0, 360)
-  double spreading_s = 0.0;          // cos-2s exponent, [0, 100] (hydro::kMaxSpreadingExponent)
-  int components = 64;               // number of wave components, [1, hydro::kMaxWaveComponents]
+  hydro::SpectrumKind spectrum = hydro::WaveSpec{}.kind;
+  std::optional<int> sea_state;
+  std::optional<double> hs;
+  std::optional<double> tp;
+  std::optional<double> wind_speed;
+  double gamma = hydro::WaveSpec{}.gamma;
+  double from_deg = hydro::WaveSpec{}.from_deg;
+  double spreading_s = hydro::WaveSpec{}.spreading_s;
+  int components = hydro::WaveSpec{}.n_components;
 };
 
 // The hydro wave spec a `waves` section stands for (Hs from hs, else the sea state; the wind
 // form when only wind_speed is given), at gravity `g`.
 hydro::WaveSpec to_wave_spec(const WavesSpec& w, double g);
 
-struct CurrentSpecY {
-  double speed = 0.0;     // m/s
-  double from_deg = 0.0;  // deg, direction the current comes from
-  hydro::CurrentSpec::Profile profile =
-      hydro::CurrentSpec::Profile::Uniform;  // uniform | linear | power-law
-  double reference_depth = 10.0;  // m, depth where linear/power-law profiles reach zero/scale
-};
-
-struct WindSpecY {
-  double speed = 0.0;       // m/s, mean at 10 m
-  double from_deg = 0.0;    // deg, direction the wind comes from
-  double gust_sigma = 0.0;  // m/s, standard deviation of gusts
-  double gust_tau = 10.0;   // s, correlation time of the first-order Gauss-Markov gusts
-};
-
+// The defaults are the hydro models' own (FluidProperties, WindSpec).
 struct EnvironmentSpec {
-  double water_density = 1025.0;         // kg/m^3
-  double kinematic_viscosity = 1.19e-6;  // m^2/s (sea water, 15 C; ITTC 2011)
-  double air_density = 1.225;            // kg/m^3
-  double gravity = 9.80665;              // m/s^2
+  double water_density = hydro::FluidProperties{}.rho;
+  double kinematic_viscosity = hydro::FluidProperties{}.nu;
+  double air_density = hydro::WindSpec{}.air_density;
+  double gravity = hydro::FluidProperties{}.g;
   WavesSpec waves;
-  CurrentSpecY current;
-  WindSpecY wind;
+  hydro::CurrentSpec current;  // its fields: hydro::kCurrentSpecFields
+  hydro::WindSpec wind;        // its fields: hydro::kWindSpecFields; air_density is the one above
 };
 
 // The water of the scenario as the hydro models take it (density, viscosity, gravity).
 hydro::FluidProperties fluid_properties(const EnvironmentSpec& env);
 
+// Noise of the measurements and the optional wave filter on the measured u, v (sensors.hpp).
 struct SensorSpec {
-  double position_sigma = 0.01;    // m, GNSS/INS position noise (paper: +-0.01 m)
-  double heading_sigma_deg = 0.1;  // deg
-  double velocity_sigma = 0.01;    // m/s, body velocity noise
-  double yaw_rate_sigma = 0.002;   // rad/s
-  // Optional wave filter on the measured body velocities u, v that guidance and the controller
-  // see (sensors.hpp); 0 = off (the default, and the paper's setting).
-  double wave_filter_omega = 0.0;  // rad/s, notch frequency (the sea's peak or encounter freq.)
-  double wave_filter_zeta = 0.1;   // -, notch depth: gain at the notch frequency
+  double position_sigma = 0.01;
+  double heading_sigma_deg = 0.1;
+  double velocity_sigma = 0.01;
+  double yaw_rate_sigma = 0.002;
+  double wave_filter_omega = 0.0;  // 0: off (the paper's setting)
+  double wave_filter_zeta = 0.1;
 };
 
 struct Waypoint {
@@ -111,18 +103,6 @@ struct InitialSpec {
   double speed = 0.0;                 // m/s, initial surge speed
 };
 
-struct GuidanceSpec {
-  GuidanceLawKind law = GuidanceLawKind::l1;  // l1 | pursuit (guidance.hpp)
-  double l1_period = 20.0;       // s, L1 period (Park, Deyst & How 2004; PX4 parameterisation)
-  double l1_damping = 0.75;      // -, L1 damping ratio
-  double min_l1_distance = 3.0;  // m
-  double corner_lateral_accel = 0.15;  // m/s^2, max lateral acceleration for corner slow-down
-  double min_speed_fraction = 0.4;     // -, corner speed floor as a fraction of mission speed
-  bool crab = true;                    // heading = course setpoint - drift angle
-  double crab_filter_time = 2.0;       // s, low-pass time constant of the drift angle
-  double heading_lead_time = 1.0;      // s, l1: lead for the heading loop's lag (0 = off)
-};
-
 struct ControllerSpec {
   std::string plugin;       // plugin name (usvsim_controller_NAME.so) or a path
   std::string config_yaml;  // the free-form config map re-emitted as YAML text
@@ -132,6 +112,11 @@ struct ControllerSpec {
 // allocation.mixer: paper (the study's small-angle mixer), exact (weighted least squares with
 // bounds on the asset's real thruster geometry), none (the plugin returns thrusts).
 enum class MixerChoice { Paper, Exact, None };
+inline constexpr hydro::EnumName<MixerChoice> kMixerNames[] = {
+    {MixerChoice::Paper, "paper"}, {MixerChoice::Exact, "exact"}, {MixerChoice::None, "none"}};
+constexpr std::span<const hydro::EnumName<MixerChoice>> enum_names(MixerChoice) {
+  return kMixerNames;
+}
 
 struct AllocationSpec {
   MixerChoice mixer = MixerChoice::Paper;       // paper | exact | none (allocation.hpp)
@@ -153,6 +138,12 @@ struct ThrustProgram {
   Interpolation interpolation = Interpolation::step;  // step | linear
   std::vector<ThrustCommand> commands;
 };
+inline constexpr hydro::EnumName<ThrustProgram::Interpolation> kInterpolationNames[] = {
+    {ThrustProgram::Interpolation::step, "step"}, {ThrustProgram::Interpolation::linear, "linear"}};
+constexpr std::span<const hydro::EnumName<ThrustProgram::Interpolation>> enum_names(
+    ThrustProgram::Interpolation) {
+  return kInterpolationNames;
+}
 
 struct OutputSpec {
   double telemetry_rate = 20.0;  // Hz, rows per simulated second (<= 1/dt)
@@ -176,7 +167,7 @@ struct ScenarioSpec {
   SensorSpec sensors;
   std::optional<MissionSpec> mission;
   InitialSpec initial;
-  GuidanceSpec guidance;
+  GuidanceParams guidance;  // its scenario keys: kGuidanceFields
   std::optional<ControllerSpec> controller;
   AllocationSpec allocation;
   std::optional<ThrustProgram> thrust_program;

@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -20,6 +21,8 @@
 #include <vector>
 
 #include "usvsim/diagnostic.hpp"  // Diagnostic, ConfigError
+#include "usvsim/enum_names.hpp"
+#include "usvsim/hydro/fields.hpp"
 
 namespace usvsim {
 
@@ -114,6 +117,14 @@ class MapReader {
     }
     return default_value;
   }
+  // One of the names of E (its enum_names table); the message lists them.
+  template <hydro::NamedEnum E>
+  E enum_choice(const std::string& key, E default_value) {
+    std::vector<std::string> names;
+    for (const auto& n : enum_names(E{})) names.emplace_back(n.name);
+    const std::string got = choice(key, std::string(hydro::enum_name(default_value)), names);
+    return hydro::parse_enum_name<E>(got).value_or(default_value);
+  }
   // Fixed-length numeric list, e.g. [x, y].
   std::vector<double> number_list(const std::string& key, size_t expected_len, const Range& range,
                                   bool required);
@@ -142,6 +153,46 @@ class MapReader {
   // the "expected one of" list of an unknown-key error.
   mutable std::set<std::string> mentioned_;
 };
+
+// The Range (for messages) of a field table's bounds and unit.
+Range to_range(const hydro::Bounds& b, std::string_view unit);
+
+// Reads one field of a table into `out`; the value already there is the default (a base
+// file's or the struct's own), a given value must lie in the field's bounds.
+template <class S, class T>
+void read_field(MapReader& m, const hydro::Field<S, T>& f, S& out) {
+  const std::string key(f.key);
+  T& v = out.*(f.member);
+  if constexpr (std::is_same_v<T, bool>) {
+    v = m.boolean(key, v);
+  } else if constexpr (std::is_enum_v<T>) {
+    v = m.enum_choice(key, v);
+  } else if constexpr (std::is_same_v<T, std::optional<int>>) {
+    if (auto x = m.optional_integer(key, static_cast<int64_t>(f.bounds.lo),
+                                    static_cast<int64_t>(f.bounds.hi)))
+      v = static_cast<int>(*x);
+  } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+    if (auto x = m.optional_number(key, to_range(f.bounds, f.unit))) v = *x;
+  } else if constexpr (hydro::is_std_array<T>::value) {
+    if (m.has(key)) {
+      auto x = m.number_list(key, v.size(), to_range(f.bounds, f.unit), false);
+      if (x.size() == v.size()) std::copy(x.begin(), x.end(), v.begin());
+    }
+  } else if constexpr (std::is_integral_v<T>) {
+    v = static_cast<T>(
+        m.integer(key, v, static_cast<int64_t>(f.bounds.lo), static_cast<int64_t>(f.bounds.hi)));
+  } else {
+    static_assert(std::is_same_v<T, double>, "field type without a reader");
+    v = m.number(key, v, to_range(f.bounds, f.unit));
+  }
+}
+
+// Reads every field of `table` (in its order) into `out`. Does not call finish(): a section
+// may have keys outside the table (sub-sections, lists).
+template <class S, class... T>
+void read_fields(MapReader& m, const hydro::FieldTable<S, T...>& table, S& out) {
+  std::apply([&](const auto&... f) { (read_field(m, f, out), ...); }, table.fields);
+}
 
 // Why `s` cannot be a string value (file names, CSV fields, telemetry headers are made from
 // them): a NUL or another control character (tab and line breaks allowed), or bytes that are not

@@ -90,27 +90,10 @@
 #include <memory>
 #include <string_view>
 
-#include "usvsim/guidance_kind.hpp"  // GuidanceLawKind, to_string
+#include "usvsim/guidance_params.hpp"  // GuidanceParams, GuidanceLawKind
 #include "usvsim/path.hpp"
 
 namespace usvsim {
-
-struct GuidanceParams {
-  GuidanceLawKind law = GuidanceLawKind::l1;
-  double period = 20.0;   // s, L1 period T (> 0): the time scale of the path convergence
-  double damping = 0.75;  // -, L1 damping ratio zeta (> 0)
-  double min_l1 = 3.0;    // m, floor of the L1 distance (> 0), binding at low ground speed
-  double max_intercept_deg = 45.0;     // deg, in (0, 90]: largest intercept angle when far off
-  double corner_lateral_accel = 0.15;  // m/s^2 (> 0), lateral acceleration allowed in corners
-  double min_speed_fraction = 0.4;     // -, in (0, 1]: corner speed floor, fraction of U
-  double lookahead_time = 5.0;     // s (>= 0), curvature look-ahead for the slow-down, at speed U
-  bool crab_compensation = true;   // true: psi_ref = course setpoint - beta (the vessel crabs)
-  double crab_filter_time = 2.0;   // s (>= 0), low-pass time constant of the drift estimate
-  double heading_lead_time = 1.0;  // s (>= 0), l1: lead for the heading loop's lag
-  double max_course_lead_deg = 45.0;  // deg, in (0, 180]: l1: |chi_d - (psi + beta)| bound
-  double min_course_speed = 0.3;      // m/s, below this ground speed the course is taken = psi
-  TrackerParams tracker;              // closest-point search (path.hpp)
-};
 
 // The L1 distance rule: max(min_l1, damping * period * ground_speed / pi), m.
 [[nodiscard]] double l1_distance(const GuidanceParams& params, double ground_speed);

@@ -17,7 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "usvsim/planar.hpp"  // Vec2N, Pose2N, wrap_pi, wrap_2pi
+#include "usvsim/guidance_params.hpp"  // TrackerParams
+#include "usvsim/planar.hpp"           // Vec2N, Pose2N, wrap_pi, wrap_2pi
 
 namespace usvsim {
 
@@ -146,18 +147,6 @@ struct RoutePath {
 
 // ---------------------------------------------------------------------------------------
 // Cross-track error with progress tracking.
-
-struct TrackerParams {
-  // m: at most this much path (arc length) is searched ahead of the current position in one
-  // update. The tracker moves from segment to segment only across segment end normals, so
-  // it never jumps to another leg that passes close by or crosses; the window bounds the
-  // work and how far progress can advance per update (at 1.4 m/s and 20 Hz a vessel moves
-  // 0.07 m per update, so 30 m is never binding in normal running).
-  double window = 30.0;
-  // m: the path counts as finished when s >= length - end_tolerance, or the vessel passes
-  // the normal through the final point.
-  double end_tolerance = 0.1;
-};
 
 struct TrackPoint {
   double xte = 0.0;             // m, signed distance to the path, + to starboard of it

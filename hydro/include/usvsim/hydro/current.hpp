@@ -3,6 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
+
+#include "usvsim/hydro/fields.hpp"
 
 namespace usvsim::hydro {
 
@@ -22,7 +25,33 @@ struct CurrentSpec {
   double exponent = 1.0 / 7.0;    // PowerLaw exponent (> 0)
 };
 
-// Throws std::invalid_argument naming the field ("CurrentSpec.speed = -1: ...").
+inline constexpr EnumName<CurrentSpec::Profile> kCurrentProfileNames[] = {
+    {CurrentSpec::Profile::Uniform, "uniform"},
+    {CurrentSpec::Profile::Linear, "linear"},
+    {CurrentSpec::Profile::PowerLaw, "power-law"}};
+constexpr std::span<const EnumName<CurrentSpec::Profile>> enum_names(CurrentSpec::Profile) {
+  return kCurrentProfileNames;
+}
+
+// The fields of environment.current in a scenario (the exponent is not a scenario key).
+inline constexpr auto kCurrentSpecFields = make_fields<CurrentSpec>(
+    "CurrentSpec",
+    Field<CurrentSpec, double>{"speed", &CurrentSpec::speed, "m/s", Bounds::closed(0.0, 5.0),
+                               "speed at the surface"},
+    Field<CurrentSpec, double>{"from_deg", &CurrentSpec::from_deg, "deg", Bounds::direction(),
+                               "direction the current comes from, clockwise from north"},
+    Field<CurrentSpec, CurrentSpec::Profile>{
+        "profile",
+        &CurrentSpec::profile,
+        "-",
+        {},
+        "depth profile of the speed (power-law: the 1/7 law of a tidal current)"},
+    Field<CurrentSpec, double>{"reference_depth", &CurrentSpec::reference_depth, "m",
+                               Bounds::positive(),
+                               "depth over which the linear and power-law profiles decay"});
+
+// Throws std::invalid_argument naming the field ("CurrentSpec.speed = -1: ...") for a value
+// outside kCurrentSpecFields or exponent <= 0.
 void validate(const CurrentSpec& spec);
 
 class CurrentModel {

@@ -26,9 +26,18 @@
 #include <string>
 #include <vector>
 
+#include "usvsim/hydro/fields.hpp"
+
 namespace usvsim::hydro {
 
 enum class SpectrumKind { None, PiersonMoskowitz, Jonswap };
+inline constexpr EnumName<SpectrumKind> kSpectrumNames[] = {
+    {SpectrumKind::None, "none"},
+    {SpectrumKind::PiersonMoskowitz, "pierson-moskowitz"},
+    {SpectrumKind::Jonswap, "jonswap"}};
+constexpr std::span<const EnumName<SpectrumKind>> enum_names(SpectrumKind) {
+  return kSpectrumNames;
+}
 
 // Limits of a sea this model accepts, defined once here: validate() enforces them and the
 // scenario loader (engine/config/src/scenario.cpp) reads its keys against the same numbers.

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "usvsim/hydro/fields.hpp"
 #include "usvsim/hydro/rng.hpp"
 
 namespace usvsim::hydro {
@@ -17,7 +18,20 @@ struct WindSpec {
   double air_density = 1.225;  // kg/m^3 (> 0), ISA sea level
 };
 
-// Throws std::invalid_argument naming the field ("WindSpec.gust_tau = 0: ...").
+// The fields of environment.wind in a scenario; air_density is environment.air_density.
+inline constexpr auto kWindSpecFields = make_fields<WindSpec>(
+    "WindSpec",
+    Field<WindSpec, double>{"speed", &WindSpec::speed, "m/s", Bounds::closed(0.0, 40.0),
+                            "mean wind speed at 10 m"},
+    Field<WindSpec, double>{"from_deg", &WindSpec::from_deg, "deg", Bounds::direction(),
+                            "direction the wind comes from, clockwise from north"},
+    Field<WindSpec, double>{"gust_sigma", &WindSpec::gust_sigma, "m/s", Bounds::closed(0.0, 20.0),
+                            "standard deviation of the gust speed"},
+    Field<WindSpec, double>{"gust_tau", &WindSpec::gust_tau, "s", Bounds::positive(),
+                            "correlation time of the first-order Gauss–Markov gusts"});
+
+// Throws std::invalid_argument naming the field ("WindSpec.gust_tau = 0: ...") for a value
+// outside kWindSpecFields or air_density <= 0.
 void validate(const WindSpec& spec);
 
 // Mean wind plus a gust speed b(t) along the mean direction, b a first-order Gauss–Markov

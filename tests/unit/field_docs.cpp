@@ -1,0 +1,139 @@
+// The field tables are the one description of the scenario keys: the committed key tables of
+// scenarios/README.md are what the tables generate (regenerate with
+// `usvsim schema --update scenarios/README.md`), every table has its block, and the loader
+// reads, range-checks and defaults each field as its row says.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "usvsim/field_docs.hpp"
+#include "usvsim/guidance_params.hpp"
+#include "usvsim/scenario.hpp"
+#include "usvsim/scenario_fields.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+const fs::path kSrc = USVSIM_SOURCE_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path d = fs::path(USVSIM_TEST_TMP);
+  fs::create_directories(d);
+  std::ofstream(d / name) << text;
+  return d / name;
+}
+
+std::string first_error(const fs::path& f) {
+  try {
+    (void)usvsim::load_scenario(f);
+  } catch (const usvsim::ConfigError& e) {
+    return e.diagnostics().front().str();
+  }
+  return "";
+}
+
+const std::string kBase = "base: " + (kSrc / "scenarios/paper/calm.yaml").string() + "\n";
+
+TEST(FieldDocs, ScenarioReadmeTablesAreGenerated) {
+  const std::string text = slurp(kSrc / "scenarios/README.md");
+  ASSERT_FALSE(text.empty());
+  std::vector<std::string> unknown;
+  const std::string generated = usvsim::update_field_blocks(text, &unknown);
+  EXPECT_TRUE(unknown.empty()) << unknown.front();
+  EXPECT_TRUE(text == generated) << "scenarios/README.md differs from the field tables: run "
+                                    "`usvsim schema --update scenarios/README.md`";
+  for (const auto& s : usvsim::scenario_field_sections()) {
+    EXPECT_THAT(text, HasSubstr("<!-- fields: " + s + " -->")) << s;
+  }
+}
+
+TEST(FieldDocs, UpdateReplacesAStaleBlockAndKeepsTheRest) {
+  const std::string stale =
+      "intro\n<!-- fields: environment.wind -->\n| old |\n<!-- /fields -->\nend\n";
+  const std::string fresh = usvsim::update_field_blocks(stale);
+  EXPECT_THAT(fresh, HasSubstr("| `gust_tau` | s | 10 | > 0 |"));
+  EXPECT_EQ(fresh.find("| old |"), std::string::npos);
+  EXPECT_EQ(fresh.substr(0, 6), "intro\n");
+  EXPECT_EQ(fresh.substr(fresh.size() - 4), "end\n");
+  std::vector<std::string> unknown;
+  const std::string odd = "<!-- fields: nosuch -->\nkept\n<!-- /fields -->\n";
+  EXPECT_EQ(usvsim::update_field_blocks(odd, &unknown), odd);
+  EXPECT_EQ(unknown, std::vector<std::string>{"nosuch"});
+}
+
+TEST(FieldDocs, DefaultsAreTheMembersInitialisers) {
+  const auto t = usvsim::scenario_field_table("environment");
+  ASSERT_TRUE(t);
+  EXPECT_THAT(*t, HasSubstr("| `gravity` | m/s² | 9.80665 | [9.7, 9.9] |"));
+  EXPECT_THAT(*t, HasSubstr("| `kinematic_viscosity` | m²/s | 1.19e-06 | (0, 0.0001] |"));
+  EXPECT_THAT(*usvsim::scenario_field_table("guidance"), HasSubstr("| `law` | — | `l1` |"));
+  EXPECT_THAT(*usvsim::scenario_field_table("allocation"),
+              HasSubstr("| `tau_d` | s, list of 3 | [0.5, 0.5, 0.25] | [0, 5] |"));
+  EXPECT_FALSE(usvsim::scenario_field_table("mission"));
+}
+
+// A scenario that gives no guidance key runs with GuidanceParams' defaults, and every key of
+// the guidance table reaches the member its row names.
+TEST(FieldDocs, GuidanceKeysReachTheirMembers) {
+  const auto calm = usvsim::load_scenario(kSrc / "scenarios/paper/calm.yaml");
+  const usvsim::GuidanceParams d;
+  EXPECT_EQ(calm.guidance.period, d.period);
+  const auto f = write("guidance.yaml", kBase +
+                                            "guidance: {law: pursuit, l1_period: 30, l1_damping: "
+                                            "0.5, min_l1_distance: 4, crab: false}\n");
+  const auto s = usvsim::load_scenario(f);
+  EXPECT_EQ(s.guidance.law, usvsim::GuidanceLawKind::pursuit);
+  EXPECT_EQ(s.guidance.period, 30.0);
+  EXPECT_EQ(s.guidance.damping, 0.5);
+  EXPECT_EQ(s.guidance.min_l1, 4.0);
+  EXPECT_FALSE(s.guidance.crab_compensation);
+  EXPECT_EQ(s.guidance.max_intercept_deg, d.max_intercept_deg);  // not a scenario key
+}
+
+// The positioned errors come from the rows: bounds and unit in the message, the enum's names
+// listed, for a hydro table (wind) and a config one (allocation's lists).
+TEST(FieldDocs, ErrorsNameTheRowsBoundsAndNames) {
+  EXPECT_THAT(
+      first_error(write("tau.yaml", kBase + "environment:\n  wind: {gust_tau: 0}\n")),
+      HasSubstr(":3:20: error: environment.wind.gust_tau: expected a number > 0 (s), got 0"));
+  EXPECT_THAT(first_error(write("prof.yaml", kBase + "environment:\n  current: {profile: log}\n")),
+              HasSubstr("environment.current.profile: expected one of uniform | linear | "
+                        "power-law, got 'log'"));
+  EXPECT_THAT(first_error(write("w.yaml", kBase + "allocation: {weights: [1, 0, 3]}\n")),
+              HasSubstr("allocation.weights[1]: expected a number > 0 (1/N, 1/N, 1/(N m)), got 0"));
+  EXPECT_THAT(first_error(write("ss.yaml", kBase + "environment:\n  waves: {sea_state: 7}\n")),
+              HasSubstr("environment.waves.sea_state: expected an integer in [0, 6], got 7"));
+}
+
+// hydro's validate checks the same rows as the loader.
+TEST(FieldDocs, HydroValidateUsesTheTableBounds) {
+  usvsim::hydro::WindSpec w;
+  w.gust_sigma = 25.0;  // the row's [0, 20]
+  try {
+    usvsim::hydro::validate(w);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("WindSpec.gust_sigma = 25: expected a number in [0, 20] (m/s)"));
+  }
+  usvsim::GuidanceParams g;
+  g.damping = 3.0;
+  EXPECT_THROW(usvsim::hydro::check_fields(usvsim::kGuidanceFields, g), std::invalid_argument);
+}
+
+}  // namespace
