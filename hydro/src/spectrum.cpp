@@ -104,36 +104,12 @@ double douglas_sea_state_hs(int sea_state) {
 }
 
 void validate(const WaveSpec& spec) {
-  require_finite("WaveSpec.hs", spec.hs);
-  require_finite("WaveSpec.tp", spec.tp);
-  require_finite("WaveSpec.wind_speed_19_5", spec.wind_speed_19_5);
-  require_finite("WaveSpec.gamma", spec.gamma);
-  require_finite("WaveSpec.from_deg", spec.from_deg);
-  require_finite("WaveSpec.spreading_s", spec.spreading_s);
+  check_fields(kWaveSpecFields, spec);
   require_finite("WaveSpec.depth_ref", spec.depth_ref);
   require_finite("WaveSpec.g", spec.g);
   if (spec.kind != SpectrumKind::None && spec.kind != SpectrumKind::PiersonMoskowitz &&
       spec.kind != SpectrumKind::Jonswap) {
     bad("WaveSpec.kind", static_cast<double>(spec.kind), "unknown spectrum kind");
-  }
-  if (spec.hs < 0.0) bad("WaveSpec.hs", spec.hs, "significant wave height must be >= 0 m");
-  if (spec.tp < 0.0) bad("WaveSpec.tp", spec.tp, "peak period must be >= 0 s (0 = derive)");
-  if (spec.wind_speed_19_5 < 0.0) {
-    bad("WaveSpec.wind_speed_19_5", spec.wind_speed_19_5, "wind speed must be >= 0 m/s");
-  }
-  if (spec.gamma < 1.0 || spec.gamma > 7.0) {
-    bad("WaveSpec.gamma", spec.gamma,
-        "JONSWAP peak enhancement must be in [1, 7] (DNV-RP-C205's range for A_gamma)");
-  }
-  if (spec.from_deg < 0.0 || spec.from_deg >= 360.0) {
-    bad("WaveSpec.from_deg", spec.from_deg, "direction must be in [0, 360) degrees");
-  }
-  if (spec.spreading_s < 0.0) {
-    bad("WaveSpec.spreading_s", spec.spreading_s,
-        "cos-2s spreading exponent must be >= 0 (0 = long-crested)");
-  }
-  if (spec.n_components < 1) {
-    bad("WaveSpec.n_components", spec.n_components, "number of components must be >= 1");
   }
   if (spec.depth_ref < 0.0) {
     bad("WaveSpec.depth_ref", spec.depth_ref, "kinematics depth must be >= 0 m (below surface)");
@@ -161,19 +137,10 @@ std::optional<SeaLimitViolation> check_sea_limits(const WaveSpec& spec) {
     os << v;
     return os.str();
   };
-  if (spec.spreading_s > kMaxSpreadingExponent) {
-    return SeaLimitViolation{"spreading_s", "cos-2s spreading exponent " + num(spec.spreading_s) +
-                                                " is above " + num(kMaxSpreadingExponent)};
-  }
-  if (spec.n_components > kMaxWaveComponents) {
-    return SeaLimitViolation{"n_components", std::to_string(spec.n_components) +
-                                                 " wave components is more than " +
-                                                 std::to_string(kMaxWaveComponents)};
-  }
   if (spec.kind == SpectrumKind::None || !(spec.g > 0.0)) return std::nullopt;
   // The same Hs and peak as resolve() (without validating again).
   double hs = 0.0, omega_peak = 0.0;
-  const char* hs_field = "hs";
+  std::string_view hs_field = wave_key(&WaveSpec::hs);
   if (spec.hs > 0.0) {
     hs = spec.hs;
     omega_peak = spec.tp > 0.0 ? kTwoPi / spec.tp : kPmPeakFactor * std::sqrt(spec.g / spec.hs);
@@ -181,23 +148,23 @@ std::optional<SeaLimitViolation> check_sea_limits(const WaveSpec& spec) {
     const double u = spec.wind_speed_19_5;
     hs = 2.0 * std::sqrt(kPmAlpha / kPmBeta) * u * u / spec.g;
     omega_peak = std::pow(0.8 * kPmBeta, 0.25) * spec.g / u;
-    hs_field = "wind_speed_19_5";
+    hs_field = wave_key(&WaveSpec::wind_speed_19_5);
   } else {
     return std::nullopt;  // calm
   }
   if (!(hs <= kMaxSignificantWaveHeight)) {
     std::string why = "significant wave height " + num(hs) + " m";
-    if (std::string(hs_field) != "hs") {
+    if (hs_field != wave_key(&WaveSpec::hs)) {
       why += " from the Pierson–Moskowitz wind form at " + num(spec.wind_speed_19_5) + " m/s";
     }
-    return SeaLimitViolation{hs_field,
+    return SeaLimitViolation{std::string(hs_field),
                              why + " is above the limit " + num(kMaxSignificantWaveHeight) + " m"};
   }
   const double tp = kTwoPi / omega_peak;
   const double lambda_p = spec.g * tp * tp / kTwoPi;  // deep water
   const double steepness = hs / lambda_p;
   if (!(steepness < kMaxWaveSteepness)) {
-    return SeaLimitViolation{spec.tp > 0.0 ? "tp" : hs_field,
+    return SeaLimitViolation{std::string(spec.tp > 0.0 ? wave_key(&WaveSpec::tp) : hs_field),
                              "steepness Hs / lambda_p = " + num(hs) + " m / " + num(lambda_p) +
                                  " m = " + num(steepness) + " (Tp " + num(tp) +
                                  " s, deep-water lambda_p = g Tp^2 / 2 pi) is " +

@@ -41,13 +41,8 @@ double WindModel::speed() const {
 Eigen::Vector3d WindModel::velocity_N() const { return speed() * speed_dir_N_; }
 
 void validate(const WindageParams& p) {
-  require_nonneg("WindageParams.frontal_area", p.frontal_area, "must be a finite number >= 0 m^2");
-  require_nonneg("WindageParams.lateral_area", p.lateral_area, "must be a finite number >= 0 m^2");
+  check_fields(kWindageFields, p);
   require_nonneg("WindageParams.length_oa", p.length_oa, "must be a finite number >= 0 m");
-  detail::require_finite("WindageParams.cx", p.cx);
-  detail::require_finite("WindageParams.cy", p.cy);
-  detail::require_finite("WindageParams.cn", p.cn);
-  detail::require_finite("WindageParams.z_centroid_B", p.z_centroid_B);
 }
 
 Eigen::Matrix<double, 6, 1> wind_wrench_B(const WindageParams& p, double air_density,

@@ -16,6 +16,7 @@
 #include "usvsim/guidance_params.hpp"
 #include "usvsim/scenario.hpp"
 #include "usvsim/scenario_fields.hpp"
+#include "usvsim/vessel_asset.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -49,17 +50,29 @@ std::string first_error(const fs::path& f) {
 
 const std::string kBase = "base: " + (kSrc / "scenarios/paper/calm.yaml").string() + "\n";
 
-TEST(FieldDocs, ScenarioReadmeTablesAreGenerated) {
-  const std::string text = slurp(kSrc / "scenarios/README.md");
-  ASSERT_FALSE(text.empty());
+// `readme`'s generated blocks are what the tables give, and it has a block for every section
+// whose name starts with `prefix` (scenario sections have none).
+void expect_generated(const fs::path& readme, bool vessel) {
+  const std::string text = slurp(kSrc / readme);
+  ASSERT_FALSE(text.empty()) << readme;
   std::vector<std::string> unknown;
   const std::string generated = usvsim::update_field_blocks(text, &unknown);
   EXPECT_TRUE(unknown.empty()) << unknown.front();
-  EXPECT_TRUE(text == generated) << "scenarios/README.md differs from the field tables: run "
-                                    "`usvsim schema --update scenarios/README.md`";
+  EXPECT_TRUE(text == generated) << readme.string()
+                                 << " differs from the field tables: run `usvsim schema --update "
+                                 << readme.string() << "`";
   for (const auto& s : usvsim::scenario_field_sections()) {
-    EXPECT_THAT(text, HasSubstr("<!-- fields: " + s + " -->")) << s;
+    if ((s.rfind("vessel.", 0) == 0) != vessel) continue;
+    EXPECT_THAT(text, HasSubstr("<!-- fields: " + s + " -->")) << readme << ": " << s;
   }
+}
+
+TEST(FieldDocs, ScenarioReadmeTablesAreGenerated) {
+  expect_generated("scenarios/README.md", false);
+}
+
+TEST(FieldDocs, VesselReadmeTablesAreGenerated) {
+  expect_generated("assets/vessels/README.md", true);
 }
 
 TEST(FieldDocs, UpdateReplacesAStaleBlockAndKeepsTheRest) {
@@ -118,6 +131,37 @@ TEST(FieldDocs, ErrorsNameTheRowsBoundsAndNames) {
               HasSubstr("allocation.weights[1]: expected a number > 0 (1/N, 1/N, 1/(N m)), got 0"));
   EXPECT_THAT(first_error(write("ss.yaml", kBase + "environment:\n  waves: {sea_state: 7}\n")),
               HasSubstr("environment.waves.sea_state: expected an integer in [0, 6], got 7"));
+}
+
+// The V2500 asset with one edit: the loader's diagnostics, one per line.
+std::string vessel_errors(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = slurp(kSrc / "assets/vessels/v2500.yaml");
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) return "edit not found: " + from;
+  text.replace(at, from.size(), to);
+  const fs::path f = write(name + ".yaml", text);
+  try {
+    (void)usvsim::load_vessel(f);
+  } catch (const usvsim::ConfigError& e) {
+    std::string all;
+    for (const auto& d : e.diagnostics()) all += d.str() + "\n";
+    return all;
+  }
+  return "";
+}
+
+// The vessel asset's tables: hydro's windage rows, a required thruster row, the lag's names.
+TEST(FieldDocs, VesselKeysAreReadByTheirRows) {
+  EXPECT_THAT(vessel_errors("cx", "cx: 0.7", "cx: 3"),
+              HasSubstr("windage.cx: expected a number in [0, 2], got 3"));
+  EXPECT_THAT(vessel_errors("lag", "efficiency: 0.35                 #",
+                            "efficiency: 0.35\n    lag: spin #"),
+              HasSubstr("thrusters[0].lag: expected one of thrust | shaft_speed, got 'spin'"));
+  EXPECT_THAT(vessel_errors("tau", "tau: 0.5                         #", "#"),
+              HasSubstr("missing required key 'tau' (a number > 0 (s))"));
+  const auto v = usvsim::load_vessel(kSrc / "assets/vessels/v2500.yaml");
+  EXPECT_EQ(v.thrusters[0].lag, usvsim::hydro::ThrusterParams::Lag::thrust);  // the default
+  EXPECT_EQ(v.windage.cx, 0.7);
 }
 
 // hydro's validate checks the same rows as the loader.

@@ -102,7 +102,7 @@ TEST(Waves, BadInputNamesTheField) {
   EXPECT_NE(build_error(s).find("WaveSpec.hs"), std::string::npos);
   s = pm(2.5);
   s.n_components = 0;
-  EXPECT_NE(build_error(s).find("WaveSpec.n_components"), std::string::npos);
+  EXPECT_NE(build_error(s).find("WaveSpec.components"), std::string::npos);
   s = pm(2.5);
   s.from_deg = 360.0;
   EXPECT_NE(build_error(s).find("WaveSpec.from_deg"), std::string::npos);
@@ -150,7 +150,7 @@ TEST(Waves, PhysicalLimitsWhateverTheInputForm) {
   s = pm(0.0);
   s.wind_speed_19_5 = 40.0;
   ASSERT_TRUE(check_sea_limits(s));
-  EXPECT_EQ(check_sea_limits(s)->field, "wind_speed_19_5");
+  EXPECT_EQ(check_sea_limits(s)->field, "wind_speed");  // its scenario key
   EXPECT_NE(check_sea_limits(s)->message.find("34"), std::string::npos);
   s.wind_speed_19_5 = 30.0;  // Hs = 19.2 m: inside
   EXPECT_FALSE(check_sea_limits(s));
@@ -169,16 +169,15 @@ TEST(Waves, PhysicalLimitsWhateverTheInputForm) {
   EXPECT_FALSE(check_sea_limits(s));
   // The PM rule for Tp and the wind form sit at Hs / lambda_p = 0.16 / (2 pi) = 0.025.
   for (double hs : {0.1, 6.0, 20.0}) EXPECT_FALSE(check_sea_limits(pm(hs)));
-  // Spreading and components: one limit, the loader's too.
+  // Spreading and components: the bounds of their kWaveSpecFields rows, the loader's too.
   s = pm(2.5);
   s.spreading_s = kMaxSpreadingExponent;
-  EXPECT_FALSE(check_sea_limits(s));
+  EXPECT_NO_THROW(validate(s));
   s.spreading_s = kMaxSpreadingExponent + 1.0;
-  EXPECT_EQ(check_sea_limits(s)->field, "spreading_s");
+  EXPECT_NE(build_error_text(s).find("WaveSpec.spreading_s"), std::string::npos);
   s = pm(2.5);
   s.n_components = kMaxWaveComponents + 1;
-  EXPECT_EQ(check_sea_limits(s)->field, "n_components");
-  EXPECT_NE(build_error_text(s).find("WaveSpec.n_components"), std::string::npos);
+  EXPECT_NE(build_error_text(s).find("WaveSpec.components"), std::string::npos);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "usvsim/hydro/current.hpp"
 #include "usvsim/hydro/wind.hpp"
 #include "usvsim/scenario_fields.hpp"
+#include "usvsim/vessel_fields.hpp"
 
 namespace usvsim {
 
@@ -59,6 +60,12 @@ std::vector<std::pair<std::string, std::string>> all_tables() {
       {"initial", markdown_rows(kInitialFields)},
       {"guidance", markdown_rows(kGuidanceFields)},
       {"allocation", markdown_rows(kAllocationFields)},
+      {"vessel.hull", markdown_rows(kHullCoefficientFields)},
+      {"vessel.hull.damping_ratio", markdown_rows(kDampingRatioFields)},
+      {"vessel.thrusters", markdown_rows(kThrusterFields)},
+      {"vessel.electrical", markdown_rows(kElectricalFields)},
+      {"vessel.windage", markdown_rows(hydro::kWindageFields)},
+      {"vessel.reference_model", markdown_rows(kReferenceModelFields)},
   };
 }
 

@@ -34,9 +34,7 @@ void read_waves(MapReader m, WavesSpec& w, double gravity) {
     // the form, steepness below 1/7), on the key that sets the offending number (the section
     // when it came from a base file).
     if (auto v = hydro::check_sea_limits(to_wave_spec(w, gravity))) {
-      std::string key = v->field == "wind_speed_19_5" ? "wind_speed"
-                        : v->field == "n_components"  ? "components"
-                                                      : v->field;
+      std::string key = v->field;  // the scenario key (hydro::kWaveSpecFields)
       if (key == "hs" && !w.hs && w.sea_state) key = "sea_state";
       if (key == "tp" && !m.has("tp")) key = m.has("hs") ? "hs" : "";
       if (!key.empty() && !m.has(key)) key.clear();

@@ -11,6 +11,7 @@
 #include "usvsim/hydro/hull.hpp"
 #include "usvsim/hydro/polygon.hpp"
 #include "usvsim/hydro/units.hpp"
+#include "usvsim/vessel_fields.hpp"
 #include "usvsim/yaml_reader.hpp"
 
 namespace usvsim {
@@ -169,21 +170,12 @@ void read_inertia(MapReader& root, hydro::VesselParams& v) {
 
 // ---- hull: coefficients (the fins and sections follow)
 void read_hull_coefficients(MapReader& hull, hydro::HullCoefficients& hc) {
-  hc.cd_sway = hull.number("cd_sway", hc.cd_sway, Range::closed(0.0, 5.0));
-  hc.cd_heave = hull.number("cd_heave", hc.cd_heave, Range::closed(0.0, 5.0));
-  hc.form_factor = hull.number("form_factor", hc.form_factor, Range::closed(1.0, 3.0));
-  hc.residuary_coefficient =
-      hull.number("residuary_coefficient", hc.residuary_coefficient, Range::closed(0.0, 0.2));
-  hc.min_reynolds = hull.number("min_reynolds", hc.min_reynolds, Range::closed(1e3, 1e8));
+  read_fields(hull, kHullCoefficientFields, hc);
   {
     MapReader z = hull.map("damping_ratio");
-    hc.zeta_heave = z.number("heave", hc.zeta_heave, Range::closed(0.0, 2.0));
-    hc.zeta_roll = z.number("roll", hc.zeta_roll, Range::closed(0.0, 2.0));
-    hc.zeta_pitch = z.number("pitch", hc.zeta_pitch, Range::closed(0.0, 2.0));
+    read_fields(z, kDampingRatioFields, hc);
     z.finish();
   }
-  hc.roll_drag_coefficient =
-      hull.number("roll_drag_coefficient", hc.roll_drag_coefficient, Range::closed(0.0, 5.0));
   if (hull.has("added_mass")) {
     const auto a = hull.number_list("added_mass", 6, Range::non_negative("kg, kg m^2"), false);
     if (a.size() == 6) hc.added_mass = std::array<double, 6>{a[0], a[1], a[2], a[3], a[4], a[5]};
@@ -198,10 +190,6 @@ void read_hull_coefficients(MapReader& hull, hydro::HullCoefficients& hc) {
         vec3(d.number_list("quadratic", 3, Range::non_negative(), false), Eigen::Vector3d::Zero());
     d.finish();
   }
-  hc.munk_moment = hull.boolean("munk_moment", true);
-  hc.roll_radiation = hull.boolean("roll_radiation", false);
-  hc.hull_lift = hull.boolean("lift", true);
-  hc.wave_reflection = hull.boolean("wave_reflection", true);
 }
 
 // hull.fins; returns each fin's mark (for the bounding-box check).
@@ -286,17 +274,8 @@ std::vector<YAML::Mark> read_thrusters(YamlFile& file, MapReader& root, hydro::V
           p.direction_B = dv.normalized();
         }
       }
-      p.max_thrust = t.required_number("max_thrust", Range::positive("N"));
-      p.min_thrust = t.required_number("min_thrust", Range{.hi = 0.0, .unit = "N"});
-      p.tau = t.required_number("tau", Range::positive("s"));
-      p.deadband = t.number("deadband", 0.0, Range::non_negative("N"));
-      p.diameter = t.required_number("diameter", Range::positive("m"));
-      p.efficiency = t.required_number(
-          "efficiency", Range{.lo = 0.0, .hi = 1.0, .lo_inclusive = false, .unit = ""});
-      p.wake_fraction = t.number("wake_fraction", 0.0,
-                                 Range{.lo = 0.0, .hi = 1.0, .hi_inclusive = false, .unit = ""});
-      if (t.choice("lag", "thrust", {"thrust", "shaft_speed"}) == "shaft_speed") {
-        p.lag = hydro::ThrusterParams::Lag::shaft_speed;
+      read_fields(t, kThrusterFields, p);
+      if (p.lag == hydro::ThrusterParams::Lag::shaft_speed) {
         p.k_forward = t.required_number("k_forward", Range::positive("N s^2/rad^2"));
         p.k_reverse = t.required_number("k_reverse", Range::positive("N s^2/rad^2"));
       }
@@ -312,19 +291,13 @@ std::vector<YAML::Mark> read_thrusters(YamlFile& file, MapReader& root, hydro::V
 void read_electrical_windage(MapReader& root, hydro::VesselParams& v) {
   {
     MapReader e = root.map("electrical", true);
-    v.electrical.bus_voltage = e.required_number("bus_voltage", Range::positive("V"));
-    v.electrical.hotel_current = e.number("hotel_current", 0.0, Range::non_negative("A"));
+    read_fields(e, kElectricalFields, v.electrical);
     e.finish();
   }
   {
     MapReader w = root.map("windage");
     v.windage.length_oa = v.length_oa;
-    v.windage.frontal_area = w.number("frontal_area", 0.0, Range::non_negative("m^2"));
-    v.windage.lateral_area = w.number("lateral_area", 0.0, Range::non_negative("m^2"));
-    v.windage.cx = w.number("cx", 0.0, Range::closed(0.0, 2.0));
-    v.windage.cy = w.number("cy", 0.0, Range::closed(0.0, 2.0));
-    v.windage.cn = w.number("cn", 0.0, Range::closed(-1.0, 1.0));
-    v.windage.z_centroid_B = w.number("z_centroid", 0.0, Range::any("m"));
+    read_fields(w, hydro::kWindageFields, v.windage);
     w.finish();
   }
 }
@@ -333,31 +306,7 @@ void read_electrical_windage(MapReader& root, hydro::VesselParams& v) {
 void read_reference_model(MapReader& root, hydro::VesselParams& v) {
   MapReader r = root.map("reference_model", true);
   hydro::ManeuveringParams& m = v.maneuvering;
-  m.m11 = r.required_number("m11", Range::positive("kg"));
-  m.m22 = r.required_number("m22", Range::positive("kg"));
-  m.m33 = r.required_number("m33", Range::positive("kg m^2"));
-  m.m23 = r.number("m23", 0.0, Range::any("kg m"));
-  const Range neg{.hi = 0.0};
-  const Range any = Range::any();
-  m.X_u = r.number("X_u", 0.0, neg);
-  m.Y_v = r.number("Y_v", 0.0, neg);
-  m.Y_r = r.number("Y_r", 0.0, any);
-  m.N_v = r.number("N_v", 0.0, any);
-  m.N_r = r.number("N_r", 0.0, neg);
-  m.Y_uv = r.number("Y_uv", 0.0, neg);
-  m.Y_ur = r.number("Y_ur", 0.0, any);
-  m.N_uv = r.number("N_uv", 0.0, any);
-  m.N_ur = r.number("N_ur", 0.0, neg);
-  m.X_uu = r.number("X_uu", 0.0, neg);
-  m.Y_vv = r.number("Y_vv", 0.0, neg);
-  m.Y_rv = r.number("Y_rv", 0.0, any);
-  m.Y_vr = r.number("Y_vr", 0.0, any);
-  m.Y_rr = r.number("Y_rr", 0.0, any);
-  m.N_vv = r.number("N_vv", 0.0, any);
-  m.N_rv = r.number("N_rv", 0.0, any);
-  m.N_vr = r.number("N_vr", 0.0, any);
-  m.N_rr = r.number("N_rr", 0.0, neg);
-  m.munk_moment = r.boolean("munk_moment", true);
+  read_fields(r, kReferenceModelFields, m);
   if (r.has("cross_flow")) {
     MapReader c = r.map("cross_flow");
     m.cf_cd = c.required_number("cd", Range::closed(0.0, 5.0));

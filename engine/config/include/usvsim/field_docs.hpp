@@ -1,5 +1,5 @@
-// Documentation generated from the field tables: the key tables of scenarios/README.md, one
-// per section, between marker comments
+// Documentation generated from the field tables: the key tables of scenarios/README.md and
+// assets/vessels/README.md, one per section, between marker comments
 //   <!-- fields: environment.wind -->
 //   ...
 //   <!-- /fields -->
@@ -80,30 +80,29 @@ std::string range_of(const hydro::Bounds& b) {
 
 }  // namespace field_docs_detail
 
-// One markdown row per field: | `key` | unit | default | range | notes |. The default is the
-// member's value in a value-initialised S.
+// One markdown row: | `key` | unit | default | range | notes |; the default is the member's
+// value in `defaults` (a value-initialised S), or "required".
+template <class S, class T>
+std::string markdown_row(const hydro::Field<S, T>& f, const S& defaults) {
+  namespace d = field_docs_detail;
+  const std::string value = f.required ? "required" : d::default_text(defaults.*(f.member));
+  return "| `" + std::string(f.key) + "` | " + d::unit_of<T>(f.unit) + " | " + value + " | " +
+         d::range_of<T>(f.bounds) + " | " + d::cell(f.doc) + " |\n";
+}
+
+// The rows of every field of `table`, in its order.
 template <class S, class... T>
 std::string markdown_rows(const hydro::FieldTable<S, T...>& table) {
-  namespace d = field_docs_detail;
   const S defaults{};
   std::string out;
-  std::apply(
-      [&](const auto&... f) {
-        ((out += "| `" + std::string(f.key) + "` | " +
-                 d::unit_of<std::remove_cvref_t<decltype(defaults.*(f.member))>>(f.unit) + " | " +
-                 d::default_text(defaults.*(f.member)) + " | " +
-                 d::range_of<std::remove_cvref_t<decltype(defaults.*(f.member))>>(f.bounds) +
-                 " | " + d::cell(f.doc) + " |\n"),
-         ...);
-      },
-      table.fields);
+  std::apply([&](const auto&... f) { ((out += markdown_row(f, defaults)), ...); }, table.fields);
   return out;
 }
 
-// The generated key table of a scenario section ("simulation", "environment.wind", ...), with
-// its header; nullopt for a name without a table.
+// The generated key table of a scenario section ("simulation", "environment.wind", ...) or a
+// vessel asset's ("vessel.windage", ...), with its header; nullopt for a name without a table.
 std::optional<std::string> scenario_field_table(std::string_view section);
-// The sections that have a table, in the order of scenarios/README.md.
+// The sections that have a table, in the order of scenarios/README.md, then the vessel's.
 std::vector<std::string> scenario_field_sections();
 // `text` with the body of every <!-- fields: NAME --> block replaced by the generated table
 // (an unknown NAME is left as it is and listed in `unknown`).

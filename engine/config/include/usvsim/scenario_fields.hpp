@@ -60,18 +60,14 @@ inline constexpr auto kWavesFields = hydro::make_fields<WavesSpec>(
     hydro::Field<WavesSpec, std::optional<double>>{
         "wind_speed", &WavesSpec::wind_speed, "m/s at 19.5 m", hydro::Bounds::closed(0.0, 40.0),
         "Pierson–Moskowitz wind form when neither `hs` nor `sea_state` is given"},
-    hydro::Field<WavesSpec, double>{"gamma", &WavesSpec::gamma, "-",
-                                    hydro::Bounds::closed(1.0, 7.0),
-                                    "JONSWAP peak enhancement (an error with other spectra)"},
-    hydro::Field<WavesSpec, double>{"from_deg", &WavesSpec::from_deg, "deg",
-                                    hydro::Bounds::direction(),
-                                    "mean direction the waves come from"},
-    hydro::Field<WavesSpec, double>{"spreading_s", &WavesSpec::spreading_s, "cos-2s exponent",
-                                    hydro::Bounds::closed(0.0, hydro::kMaxSpreadingExponent),
-                                    "directional spreading; 0 = long-crested"},
-    hydro::Field<WavesSpec, int>{"components", &WavesSpec::components, "-",
-                                 hydro::Bounds::closed(1, hydro::kMaxWaveComponents),
-                                 "number of wave components"});
+    hydro::same_field(hydro::field_of(hydro::kWaveSpecFields, &hydro::WaveSpec::gamma),
+                      &WavesSpec::gamma),
+    hydro::same_field(hydro::field_of(hydro::kWaveSpecFields, &hydro::WaveSpec::from_deg),
+                      &WavesSpec::from_deg),
+    hydro::same_field(hydro::field_of(hydro::kWaveSpecFields, &hydro::WaveSpec::spreading_s),
+                      &WavesSpec::spreading_s),
+    hydro::same_field(hydro::field_of(hydro::kWaveSpecFields, &hydro::WaveSpec::n_components),
+                      &WavesSpec::components));
 
 inline constexpr auto kSensorFields = hydro::make_fields<SensorSpec>(
     "sensors",

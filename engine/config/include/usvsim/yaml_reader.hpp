@@ -183,7 +183,8 @@ void read_field(MapReader& m, const hydro::Field<S, T>& f, S& out) {
         m.integer(key, v, static_cast<int64_t>(f.bounds.lo), static_cast<int64_t>(f.bounds.hi)));
   } else {
     static_assert(std::is_same_v<T, double>, "field type without a reader");
-    v = m.number(key, v, to_range(f.bounds, f.unit));
+    v = f.required ? m.required_number(key, to_range(f.bounds, f.unit))
+                   : m.number(key, v, to_range(f.bounds, f.unit));
   }
 }
 

@@ -67,6 +67,7 @@ struct Field {
   std::string_view unit;  // SI unit as messages and docs print it; "-" dimensionless
   Bounds bounds;          // allowed values (numbers); ignored for bool and enums
   std::string_view doc;   // one line: what it is
+  bool required = false;  // the file must give it (numbers only); else the default applies
 };
 
 // A struct's fields, with the struct's name for hydro's messages ("WindSpec.gust_tau").
@@ -79,6 +80,31 @@ struct FieldTable {
 template <class S, class... T>
 constexpr FieldTable<S, T...> make_fields(std::string_view name, Field<S, T>... fields) {
   return {name, std::tuple<Field<S, T>...>{fields...}};
+}
+
+// The row of `table` whose member is `member` (a compile error when there is none).
+template <class S, class M, class... T>
+constexpr const Field<S, M>& field_of(const FieldTable<S, T...>& table, M S::*member) {
+  const Field<S, M>* found = nullptr;
+  std::apply(
+      [&](const auto&... f) {
+        (
+            [&](const auto& row) {
+              if constexpr (std::is_same_v<std::remove_cvref_t<decltype(row)>, Field<S, M>>) {
+                if (row.member == member) found = &row;
+              }
+            }(f),
+            ...);
+      },
+      table.fields);
+  return *found;
+}
+
+// A row of another struct's table for a member of S2 with the same meaning (same key, unit,
+// bounds and doc): the scenario's form of a hydro spec shares the hydro rows.
+template <class S2, class S, class M>
+constexpr Field<S2, M> same_field(const Field<S, M>& row, M S2::*member) {
+  return {row.key, member, row.unit, row.bounds, row.doc, row.required};
 }
 
 // One enum value and its spelling.

@@ -13,9 +13,11 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "usvsim/hydro/fields.hpp"
 #include "usvsim/hydro/wind.hpp"  // WindageParams
 
 namespace usvsim::hydro {
@@ -76,6 +78,12 @@ struct ThrusterParams {
   double k_forward = 0.0;  // N s^2/rad^2, > 0 when lag = shaft_speed
   double k_reverse = 0.0;  // N s^2/rad^2, > 0 when lag = shaft_speed
 };
+
+inline constexpr EnumName<ThrusterParams::Lag> kThrusterLagNames[] = {
+    {ThrusterParams::Lag::thrust, "thrust"}, {ThrusterParams::Lag::shaft_speed, "shaft_speed"}};
+constexpr std::span<const EnumName<ThrusterParams::Lag>> enum_names(ThrusterParams::Lag) {
+  return kThrusterLagNames;
+}
 
 struct ElectricalParams {
   double bus_voltage = 24.0;   // V, > 0

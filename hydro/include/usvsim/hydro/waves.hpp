@@ -72,6 +72,34 @@ struct WaveSpec {
   double g = 9.80665;            // m/s^2, > 0
 };
 
+// The WaveSpec members by their scenario keys (environment.waves), with the bounds validate()
+// checks. Hs, Tp and the wind speed are the resolved values here (0: absent or derived);
+// the scenario's form of them (optional, with sea_state) is engine/config's WavesSpec.
+inline constexpr auto kWaveSpecFields = make_fields<WaveSpec>(
+    "WaveSpec",
+    Field<WaveSpec, double>{"hs", &WaveSpec::hs, "m", Bounds::non_negative(),
+                            "significant wave height"},
+    Field<WaveSpec, double>{"tp", &WaveSpec::tp, "s", Bounds::non_negative(),
+                            "peak period (0: derive from Hs)"},
+    Field<WaveSpec, double>{"wind_speed", &WaveSpec::wind_speed_19_5, "m/s at 19.5 m",
+                            Bounds::non_negative(),
+                            "wind speed of the Pierson–Moskowitz wind form"},
+    Field<WaveSpec, double>{"gamma", &WaveSpec::gamma, "-", Bounds::closed(1.0, 7.0),
+                            "JONSWAP peak enhancement (an error with other spectra)"},
+    Field<WaveSpec, double>{"from_deg", &WaveSpec::from_deg, "deg", Bounds::direction(),
+                            "mean direction the waves come from"},
+    Field<WaveSpec, double>{"spreading_s", &WaveSpec::spreading_s, "cos-2s exponent",
+                            Bounds::closed(0.0, kMaxSpreadingExponent),
+                            "directional spreading; 0 = long-crested"},
+    Field<WaveSpec, int>{"components", &WaveSpec::n_components, "-",
+                         Bounds::closed(1, kMaxWaveComponents), "number of wave components"});
+
+// The scenario key of a WaveSpec member ("components" for n_components).
+template <class M>
+constexpr std::string_view wave_key(M WaveSpec::*member) {
+  return field_of(kWaveSpecFields, member).key;
+}
+
 // Douglas sea state -> significant wave height at the top of its band (DESIGN.md §4.6):
 // 0: 0, 1: 0.1, 2: 0.5, 3: 1.25, 4: 2.5, 5: 4, 6: 6 m. Throws std::out_of_range outside 0..6.
 double douglas_sea_state_hs(int sea_state);
@@ -80,14 +108,15 @@ double douglas_sea_state_hs(int sea_state);
 // spec is not usable. Called by spectrum_density and WaveField::build.
 void validate(const WaveSpec& spec);
 
-// A limit a WaveSpec breaks: which field (`hs`, `tp`, `wind_speed_19_5`, `spreading_s`,
-// `n_components`) and why, with the numbers.
+// A limit a WaveSpec breaks: which field, by its scenario key (`hs`, `tp`, `wind_speed`:
+// kWaveSpecFields), and why, with the numbers.
 struct SeaLimitViolation {
   std::string field;
   std::string message;
 };
-// The physical limits above (Hs after resolving the input form, steepness, spreading,
-// components) for a spec whose fields are otherwise valid; nullopt when it is within them.
+// The physical limits above that depend on the input form (Hs after resolving it, the
+// steepness) for a spec whose fields are otherwise valid; nullopt when it is within them.
+// The spreading and component limits are kWaveSpecFields' bounds.
 std::optional<SeaLimitViolation> check_sea_limits(const WaveSpec& spec);
 
 // The sea state a spec resolves to: which form is used and its Hs and peak frequency.

@@ -77,7 +77,27 @@ struct WindageParams {
                               // reference point); lever arm of the roll and pitch moments
 };
 
-// Throws std::invalid_argument naming the field ("WindageParams.frontal_area = -1: ...").
+// The fields of a vessel asset's `windage` (length_oa is the asset's own length_oa).
+inline constexpr auto kWindageFields = make_fields<WindageParams>(
+    "WindageParams",
+    Field<WindageParams, double>{"frontal_area", &WindageParams::frontal_area, "m^2",
+                                 Bounds::non_negative(),
+                                 "projected above-water area seen from ahead"},
+    Field<WindageParams, double>{"lateral_area", &WindageParams::lateral_area, "m^2",
+                                 Bounds::non_negative(),
+                                 "projected above-water area seen from the side"},
+    Field<WindageParams, double>{"cx", &WindageParams::cx, "", Bounds::closed(0.0, 2.0),
+                                 "surge wind coefficient (Fossen 2021 §10.1)"},
+    Field<WindageParams, double>{"cy", &WindageParams::cy, "", Bounds::closed(0.0, 2.0),
+                                 "sway wind coefficient"},
+    Field<WindageParams, double>{"cn", &WindageParams::cn, "", Bounds::closed(-1.0, 1.0),
+                                 "yaw wind coefficient"},
+    Field<WindageParams, double>{
+        "z_centroid", &WindageParams::z_centroid_B, "m", Bounds::any(),
+        "z (B, down) of the lateral area's centroid; negative = above the reference point"});
+
+// Throws std::invalid_argument naming the field ("WindageParams.frontal_area = -1: ...") for a
+// value outside kWindageFields or a negative length_oa.
 void validate(const WindageParams& p);
 
 // Wind force and moment on the vessel, in body FRD about the body reference point:
