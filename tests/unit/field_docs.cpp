@@ -93,10 +93,14 @@ TEST(FieldDocs, DefaultsAreTheMembersInitialisers) {
   const auto t = usvsim::scenario_field_table("environment");
   ASSERT_TRUE(t);
   EXPECT_THAT(*t, HasSubstr("| `gravity` | m/s² | 9.80665 | [9.7, 9.9] |"));
-  EXPECT_THAT(*t, HasSubstr("| `kinematic_viscosity` | m²/s | 1.19e-06 | (0, 0.0001] |"));
+  EXPECT_THAT(*t, HasSubstr("| `kinematic_viscosity` | m²/s | 1.19e-6 | (0, 0.0001] |"));
   EXPECT_THAT(*usvsim::scenario_field_table("guidance"), HasSubstr("| `law` | — | `l1` |"));
   EXPECT_THAT(*usvsim::scenario_field_table("allocation"),
               HasSubstr("| `tau_d` | s, list of 3 | [0.5, 0.5, 0.25] | [0, 5] |"));
+  EXPECT_THAT(*usvsim::scenario_field_table("vessel.hull"),
+              HasSubstr("| `min_reynolds` | — | 1e5 |"));
+  EXPECT_THAT(*usvsim::scenario_field_table("vessel.electrical"),
+              HasSubstr("| `bus_voltage` | V | required | > 0 |"));
   EXPECT_FALSE(usvsim::scenario_field_table("mission"));
 }
 

@@ -7,6 +7,7 @@
 // rewrites the blocks; tests/unit/field_docs.cpp fails when the committed text differs.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <optional>
@@ -22,11 +23,19 @@ namespace usvsim {
 
 namespace field_docs_detail {
 
-// The shortest text that reads back as `v` ("0.01", "9.80665", "1.19e-06").
+// The shortest text that reads back as `v` ("0.01", "9.80665", "1.19e-6", "1e5").
 inline std::string number_text(double v) {
   std::array<char, 32> buf{};
   auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return ec == std::errc{} ? std::string(buf.data(), end) : std::string("?");
+  if (ec != std::errc{}) return "?";
+  std::string out(buf.data(), end);
+  const std::size_t e = out.find('e');
+  if (e == std::string::npos) return out;
+  std::string exponent = out.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  if (exponent[0] == '+' || negative) exponent.erase(0, 1);
+  exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+  return out.substr(0, e + 1) + (negative ? "-" : "") + exponent;
 }
 
 // Markdown of a unit: m^2/s -> m²/s, "-" or "" -> —.
