@@ -101,7 +101,7 @@ TEST(FieldDocs, DefaultsAreTheMembersInitialisers) {
               HasSubstr("| `min_reynolds` | — | 1e5 |"));
   EXPECT_THAT(*usvsim::scenario_field_table("vessel.electrical"),
               HasSubstr("| `bus_voltage` | V | required | > 0 |"));
-  EXPECT_FALSE(usvsim::scenario_field_table("mission"));
+  EXPECT_FALSE(usvsim::scenario_field_table("controller"));
 }
 
 // A scenario that gives no guidance key runs with GuidanceParams' defaults, and every key of

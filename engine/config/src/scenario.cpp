@@ -119,8 +119,7 @@ void read_mission(MapReader m, MissionSpec& ms) {
   } else if (m.has("waypoints")) {
     read_waypoints(m, ms);
   }
-  ms.speed = m.number("speed", ms.speed,
-                      Range{.lo = 0.0, .hi = 10.0, .lo_inclusive = false, .unit = "m/s"});
+  read_fields(m, kMissionFields, ms);
   if (m.has("turning_radius")) {
     YAML::Node n = m.raw("turning_radius");
     if (n.IsScalar() && n.Scalar() == "auto") {
@@ -132,7 +131,6 @@ void read_mission(MapReader m, MissionSpec& ms) {
       if (r) ms.turning_radius = *r;
     }
   }
-  ms.arrival_tolerance = m.number("arrival_tolerance", ms.arrival_tolerance, Range::positive("m"));
   if (m.has("quay_clearance")) {
     YAML::Node n = m.raw("quay_clearance");
     if (n.IsScalar() && n.Scalar() == "auto") {
@@ -263,7 +261,7 @@ void read_thrust_program(MapReader m, std::optional<ThrustProgram>& out) {
 }
 
 void read_output(MapReader m, OutputSpec& o) {
-  o.telemetry_rate = m.number("telemetry_rate", o.telemetry_rate, Range::closed(0.1, 1000.0, "Hz"));
+  read_fields(m, kOutputFields, o);
   if (m.has("channels")) {
     YAML::Node ch = m.raw("channels");
     // `forces` (each force term's wrench) is not part of `all`: it is wide and for diagnosis.

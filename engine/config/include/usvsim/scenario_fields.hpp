@@ -127,4 +127,20 @@ inline constexpr auto kAllocationFields = hydro::make_fields<AllocationSpec>(
         "weights", &AllocationSpec::weights, "1/N, 1/N, 1/(N m)", hydro::Bounds::positive(),
         "exact only: W = diag(w_x, w_y, w_m) of the residual"});
 
+// The plain keys of `mission` (map, route, waypoints, turning_radius and quay_clearance, which
+// take `auto`, are read by hand).
+inline constexpr auto kMissionFields = hydro::make_fields<MissionSpec>(
+    "mission",
+    hydro::Field<MissionSpec, double>{"speed", &MissionSpec::speed, "m/s",
+                                      hydro::Bounds::open_closed(0.0, 10.0),
+                                      "mission speed (paper: 1.4 m/s)"},
+    hydro::Field<MissionSpec, double>{"arrival_tolerance", &MissionSpec::arrival_tolerance, "m",
+                                      hydro::Bounds::positive(),
+                                      "the path counts as finished this far before its end"});
+
+inline constexpr auto kOutputFields = hydro::make_fields<OutputSpec>(
+    "output", hydro::Field<OutputSpec, double>{"telemetry_rate", &OutputSpec::telemetry_rate, "Hz",
+                                               hydro::Bounds::closed(0.1, 1000.0),
+                                               "telemetry rows per simulated second, <= 1/dt"});
+
 }  // namespace usvsim
