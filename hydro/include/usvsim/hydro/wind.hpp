@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "usvsim/hydro/fields.hpp"
 #include "usvsim/hydro/rng.hpp"
 
 namespace usvsim::hydro {
@@ -17,7 +18,20 @@ struct WindSpec {
   double air_density = 1.225;  // kg/m^3 (> 0), ISA sea level
 };
 
-// Throws std::invalid_argument naming the field ("WindSpec.gust_tau = 0: ...").
+// The fields of environment.wind in a scenario; air_density is environment.air_density.
+inline constexpr auto kWindSpecFields = make_fields<WindSpec>(
+    "WindSpec",
+    Field<WindSpec, double>{"speed", &WindSpec::speed, "m/s", Bounds::closed(0.0, 40.0),
+                            "mean wind speed at 10 m"},
+    Field<WindSpec, double>{"from_deg", &WindSpec::from_deg, "deg", Bounds::direction(),
+                            "direction the wind comes from, clockwise from north"},
+    Field<WindSpec, double>{"gust_sigma", &WindSpec::gust_sigma, "m/s", Bounds::closed(0.0, 20.0),
+                            "standard deviation of the gust speed"},
+    Field<WindSpec, double>{"gust_tau", &WindSpec::gust_tau, "s", Bounds::positive(),
+                            "correlation time of the first-order Gauss–Markov gusts"});
+
+// Throws std::invalid_argument naming the field ("WindSpec.gust_tau = 0: ...") for a value
+// outside kWindSpecFields or air_density <= 0.
 void validate(const WindSpec& spec);
 
 // Mean wind plus a gust speed b(t) along the mean direction, b a first-order Gauss–Markov
@@ -63,7 +77,27 @@ struct WindageParams {
                               // reference point); lever arm of the roll and pitch moments
 };
 
-// Throws std::invalid_argument naming the field ("WindageParams.frontal_area = -1: ...").
+// The fields of a vessel asset's `windage` (length_oa is the asset's own length_oa).
+inline constexpr auto kWindageFields = make_fields<WindageParams>(
+    "WindageParams",
+    Field<WindageParams, double>{"frontal_area", &WindageParams::frontal_area, "m^2",
+                                 Bounds::non_negative(),
+                                 "projected above-water area seen from ahead"},
+    Field<WindageParams, double>{"lateral_area", &WindageParams::lateral_area, "m^2",
+                                 Bounds::non_negative(),
+                                 "projected above-water area seen from the side"},
+    Field<WindageParams, double>{"cx", &WindageParams::cx, "", Bounds::closed(0.0, 2.0),
+                                 "surge wind coefficient (Fossen 2021 §10.1)"},
+    Field<WindageParams, double>{"cy", &WindageParams::cy, "", Bounds::closed(0.0, 2.0),
+                                 "sway wind coefficient"},
+    Field<WindageParams, double>{"cn", &WindageParams::cn, "", Bounds::closed(-1.0, 1.0),
+                                 "yaw wind coefficient"},
+    Field<WindageParams, double>{
+        "z_centroid", &WindageParams::z_centroid_B, "m", Bounds::any(),
+        "z (B, down) of the lateral area's centroid; negative = above the reference point"});
+
+// Throws std::invalid_argument naming the field ("WindageParams.frontal_area = -1: ...") for a
+// value outside kWindageFields or a negative length_oa.
 void validate(const WindageParams& p);
 
 // Wind force and moment on the vessel, in body FRD about the body reference point:
