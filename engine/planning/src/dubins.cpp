@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
+#include "usvsim/hydro/fields.hpp"
 #include "usvsim/hydro/units.hpp"
 
 namespace usvsim {
@@ -122,22 +124,19 @@ bool word_lengths(DubinsWord w, const Normalised& n, double out[3]) {
 
 }  // namespace
 
+namespace {
+constexpr hydro::EnumName<DubinsWord> kDubinsWordNames[] = {
+    {DubinsWord::LSL, "LSL"}, {DubinsWord::RSR, "RSR"}, {DubinsWord::LSR, "LSR"},
+    {DubinsWord::RSL, "RSL"}, {DubinsWord::RLR, "RLR"}, {DubinsWord::LRL, "LRL"}};
+}  // namespace
+
+// Found by argument-dependent lookup (usvsim/hydro/fields.hpp).
+constexpr std::span<const hydro::EnumName<DubinsWord>> enum_names(DubinsWord) {
+  return kDubinsWordNames;
+}
+
 const char* dubins_word_name(DubinsWord word) {
-  switch (word) {
-    case DubinsWord::LSL:
-      return "LSL";
-    case DubinsWord::RSR:
-      return "RSR";
-    case DubinsWord::LSR:
-      return "LSR";
-    case DubinsWord::RSL:
-      return "RSL";
-    case DubinsWord::RLR:
-      return "RLR";
-    case DubinsWord::LRL:
-      return "LRL";
-  }
-  return "?";
+  return hydro::enum_name(word).data();  // the table's names are string literals
 }
 
 Path DubinsPath::to_path() const {

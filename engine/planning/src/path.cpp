@@ -6,7 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
+#include "usvsim/hydro/fields.hpp"
 #include "usvsim/hydro/units.hpp"
 
 namespace usvsim {
@@ -28,16 +30,18 @@ std::string fmt(double v, int precision = 3) {
 
 }  // namespace
 
+namespace {
+constexpr hydro::EnumName<SegmentType> kSegmentTypeNames[] = {
+    {SegmentType::Line, "line"}, {SegmentType::LeftArc, "left"}, {SegmentType::RightArc, "right"}};
+}  // namespace
+
+// Found by argument-dependent lookup (usvsim/hydro/fields.hpp).
+constexpr std::span<const hydro::EnumName<SegmentType>> enum_names(SegmentType) {
+  return kSegmentTypeNames;
+}
+
 const char* segment_type_name(SegmentType type) {
-  switch (type) {
-    case SegmentType::Line:
-      return "line";
-    case SegmentType::LeftArc:
-      return "left";
-    case SegmentType::RightArc:
-      return "right";
-  }
-  return "line";
+  return hydro::enum_name(type).data();  // the table's names are string literals
 }
 
 double Segment::turn_sign() const {

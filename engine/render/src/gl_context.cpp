@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <span>
 #include "gl_api.hpp"
+#include "usvsim/hydro/fields.hpp"
 
 #if defined(USVSIM_RENDER_OSMESA)
 #include <GL/osmesa.h>
@@ -17,24 +19,20 @@
 
 namespace usvsim::render {
 
-std::string_view to_string(Backend b) {
-  switch (b) {
-    case Backend::osmesa:
-      return "osmesa";
-    case Backend::egl:
-      return "egl";
-    case Backend::automatic:
-      return "auto";
-  }
-  return "?";
-}
+namespace {
+constexpr hydro::EnumName<Backend> kBackendNames[] = {
+    {Backend::osmesa, "osmesa"}, {Backend::egl, "egl"}, {Backend::automatic, "auto"}};
+}  // namespace
+
+// Found by argument-dependent lookup (usvsim/hydro/fields.hpp).
+constexpr std::span<const hydro::EnumName<Backend>> enum_names(Backend) { return kBackendNames; }
+
+std::string_view to_string(Backend b) { return hydro::enum_name(b); }
 
 Backend parse_backend(std::string_view name) {
-  if (name == "osmesa") return Backend::osmesa;
-  if (name == "egl") return Backend::egl;
-  if (name == "auto") return Backend::automatic;
-  throw std::invalid_argument("unknown render backend '" + std::string(name) +
-                              "' (expected osmesa, egl or auto)");
+  if (const auto b = hydro::parse_enum_name<Backend>(name)) return *b;
+  throw std::invalid_argument("unknown render backend '" + std::string(name) + "' (expected " +
+                              hydro::enum_choices<Backend>(", ") + ")");
 }
 
 GlContext::GlContext() : gl_(std::make_unique<GlApi>()) {}

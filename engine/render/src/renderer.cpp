@@ -9,31 +9,31 @@
 #include <stdexcept>
 #include <string>
 
+#include <span>
 #include "renderer_impl.hpp"
+#include "usvsim/hydro/fields.hpp"
 #include "usvsim/render/font.hpp"
 #include "usvsim/render/frames.hpp"
 #include "usvsim/render/mesh.hpp"
 
 namespace usvsim::render {
 
-std::string_view to_string(CameraMode m) {
-  switch (m) {
-    case CameraMode::chase:
-      return "chase";
-    case CameraMode::top:
-      return "top";
-    case CameraMode::fixed:
-      return "fixed";
-  }
-  return "?";
+namespace {
+constexpr hydro::EnumName<CameraMode> kCameraModeNames[] = {
+    {CameraMode::chase, "chase"}, {CameraMode::top, "top"}, {CameraMode::fixed, "fixed"}};
+}  // namespace
+
+// Found by argument-dependent lookup (usvsim/hydro/fields.hpp).
+constexpr std::span<const hydro::EnumName<CameraMode>> enum_names(CameraMode) {
+  return kCameraModeNames;
 }
 
+std::string_view to_string(CameraMode m) { return hydro::enum_name(m); }
+
 CameraMode parse_camera(std::string_view name) {
-  if (name == "chase") return CameraMode::chase;
-  if (name == "top") return CameraMode::top;
-  if (name == "fixed") return CameraMode::fixed;
-  throw std::invalid_argument("unknown camera '" + std::string(name) +
-                              "' (expected chase, top or fixed)");
+  if (const auto m = hydro::parse_enum_name<CameraMode>(name)) return *m;
+  throw std::invalid_argument("unknown camera '" + std::string(name) + "' (expected " +
+                              hydro::enum_choices<CameraMode>(", ") + ")");
 }
 
 namespace {
