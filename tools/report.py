@@ -46,6 +46,11 @@ def energy_key(row, suffix=""):
     return "motor_Ah" + suffix if "motor_Ah" + suffix in row else "battery_Ah" + suffix
 
 
+def num(cell):
+    """A number of a results/summary CSV cell; an empty cell (a metric without data) is NaN."""
+    return float(cell) if cell not in ("", None) else np.nan
+
+
 def read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -69,10 +74,10 @@ def bar_figure(summary, metric, ylabel, title, out):
         means, lo, hi = [], [], []
         for case in cases:
             row = next((r for r in summary if r["case"] == case and r["controller"] == c), None)
-            m = float(row[metric + "_mean"]) if row else np.nan
+            m = num(row[metric + "_mean"]) if row else np.nan
             means.append(m)
-            lo.append(m - float(row[metric + "_min"]) if row else 0)
-            hi.append(float(row[metric + "_max"]) - m if row else 0)
+            lo.append(m - num(row[metric + "_min"]) if row and not np.isnan(m) else 0)
+            hi.append(num(row[metric + "_max"]) - m if row and not np.isnan(m) else 0)
         x = np.arange(len(cases)) + (j - (len(ctrls) - 1) / 2) * width
         ax.bar(x, means, width, yerr=[lo, hi], capsize=4, label=c.upper(),
                color=colour(c))
@@ -184,8 +189,8 @@ def pareto_figure(results, cases, ctrls, out):
                     and r["failed"] == "0"]
             if not rows:
                 continue
-            ah = [float(r[energy_key(r)]) for r in rows]
-            xte = [float(r["rms_xte_m"]) for r in rows]
+            ah = [num(r[energy_key(r)]) for r in rows]
+            xte = [num(r["rms_xte_m"]) for r in rows]
             ax.plot(ah, xte, "o", ms=5, alpha=0.8, label=c.upper(), color=colour(c))
         ax.set_title(case)
         ax.set_xlabel("motor energy [Ah]")

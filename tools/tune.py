@@ -198,6 +198,8 @@ def one_run(args, ctrl, cfg, folder, case, seed):
     if args.duration:  # a shortened smoke run cannot complete the route
         ok = not s.get("failed") and s.get("collisions", 0) == 0
     ah = s.get("motor_Ah", s.get("battery_Ah", float("nan")))
+    if s.get("rms_xte_m") is None or ah is None:  # null: the run has no such data
+        return None, (s.get("failure_reason") or "the run has no XTE or battery figure")[:300]
     tel = os.path.join(folder, "telemetry.csv")
     # A run that failed at its start (e.g. a gain the plugin rejects) writes no telemetry.
     sat = stern_saturation(s, tel) if os.path.exists(tel) else float("nan")

@@ -27,7 +27,7 @@ namespace {
 struct BenchArgs {
   std::string suite;
   usvsim::BenchOptions opt;
-  int repeats = 0;
+  int64_t repeats = 0;
   double duration = 0.0;
   bool no_figures = false;
   bool quiet = false;
@@ -119,6 +119,21 @@ bool draw_figures(const std::filesystem::path& out_dir) {
     return false;
   }
   return usvsim::cli::run_python_tool("bench: figures", *script, {out_dir.string()}) == 0;
+}
+
+// Draws the figures that report.md links (options.figures); when they cannot be drawn,
+// report.md is written again without the links. False when figures were wanted but not drawn.
+bool figures_or_unlinked(const usvsim::SuiteSpec& suite, const usvsim::BenchOptions& options,
+                         const usvsim::BenchReport& report) {
+  if (!options.figures || draw_figures(options.out_dir)) return true;
+  usvsim::BenchOptions without = options;
+  without.figures = false;
+  try {
+    usvsim::write_bench_report_md(suite, without, report);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench: %s\n", e.what());
+  }
+  return false;
 }
 
 // "K/N" with 1 <= K <= N: sets the shard; false on anything else.
@@ -331,14 +346,14 @@ int run_merge(const MergeArgs& m) {
   if (!m.quiet) {
     for (const auto& line : mb.progress) std::fprintf(stderr, "bench merge: %s\n", line.c_str());
   }
+  mb.options.figures = !m.no_figures && mb.options.keep_telemetry;
   try {
     usvsim::write_bench_outputs(mb.suite, mb.options, mb.report);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench merge: %s\n", e.what());
     return 1;
   }
-  bool figures_ok = true;
-  if (!m.no_figures && mb.options.keep_telemetry) figures_ok = draw_figures(mb.options.out_dir);
+  const bool figures_ok = figures_or_unlinked(mb.suite, mb.options, mb.report);
   std::printf("%s", usvsim::bench_summary_table(mb.report).c_str());
   std::printf(
       "%zu runs from %d shards, %d failed, %.1f s of shard wall time (longest %.1f s)\n"
@@ -432,8 +447,10 @@ usvsim::cli::CommandRegistrar reg{
           return 2;
         }
         if (sub->get_option("--repeats")->count() > 0) {
-          if (!check_integer_at_least("bench", "--repeats", a->repeats, 1)) return 2;
-          a->opt.repeats = a->repeats;
+          if (!check_integer_in("bench", "--repeats", a->repeats, 1,
+                                static_cast<int64_t>(usvsim::kMaxPlannedRuns)))
+            return 2;
+          a->opt.repeats = static_cast<int>(a->repeats);
         }
         if (sub->get_option("--duration")->count() > 0) {
           if (!check_seconds_positive("bench", "--duration", a->duration)) return 2;
@@ -455,13 +472,21 @@ usvsim::cli::CommandRegistrar reg{
           for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.str().c_str());
           return 2;
         }
+        try {
+          (void)usvsim::plan_bench(suite, a->opt);  // its size is bounded
+        } catch (const usvsim::BenchPlanError& e) {
+          std::fprintf(stderr, "bench: %s: %s\n", a->suite.c_str(), e.what());
+          return 2;
+        }
         if (a->slurm) return write_slurm_jobs(suite, *a);
         {
           // A manifest left from an earlier run must not describe this one.
           std::error_code ec;
           std::filesystem::remove(a->opt.out_dir / "shard.json", ec);
         }
+        a->opt.figures = !a->no_figures && a->opt.keep_telemetry;
         const auto report = usvsim::run_bench(suite, a->opt);
+        if (report.interrupted) a->opt.figures = false;  // no figures are drawn then
         try {
           usvsim::write_bench_outputs(suite, a->opt, report);
           // Last: a shard.json means every other output of the folder was written.
@@ -477,8 +502,7 @@ usvsim::cli::CommandRegistrar reg{
                        report.runs.size(), report.planned, a->opt.out_dir.c_str());
           return 130;
         }
-        bool figures_ok = true;
-        if (!a->no_figures && a->opt.keep_telemetry) figures_ok = draw_figures(a->opt.out_dir);
+        bool figures_ok = figures_or_unlinked(suite, a->opt, report);
 #ifdef USVSIM_HAVE_RENDER
         if (a->video && !render_videos(suite, *a, report)) figures_ok = false;
 #endif

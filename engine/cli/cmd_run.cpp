@@ -14,6 +14,7 @@
 #include "plugin_check.hpp"
 #include "usvsim/isolation.hpp"
 #include "usvsim/model.hpp"
+#include "usvsim/outside_text.hpp"
 #include "usvsim/simulation.hpp"
 
 namespace {
@@ -26,6 +27,21 @@ struct RunArgs {
   double timeout = 0.0;
   bool quiet = false;
 };
+
+// The metrics with data (usvsim/metrics.hpp's table; an open-loop run has no XTE), e.g.
+// "  rms_xte_m 0.090 m, max_xte_m 0.211 m, ..., collisions 0".
+void print_metrics(const usvsim::RunMetrics& m) {
+  std::string line = " ";
+  for (const auto& f : usvsim::kRunMetricFields) {
+    const double v = m.*f.member;
+    if ((f.shown & usvsim::kNotInResults) != 0 || std::isnan(v)) continue;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %.*s %.*f %.*s,", static_cast<int>(f.name.size()),
+                  f.name.data(), f.decimals, v, static_cast<int>(f.unit.size()), f.unit.data());
+    line += buf;
+  }
+  std::printf("%s collisions %d\n", line.c_str(), m.collisions);
+}
 
 usvsim::cli::CommandRegistrar reg{
     "run", 20, [](CLI::App& app) -> usvsim::cli::RunFn {
@@ -94,23 +110,15 @@ usvsim::cli::CommandRegistrar reg{
           std::fprintf(
               stderr,
               "%s: run failed at t = %.2f s: %s\n(telemetry up to the failure kept in %s)\n",
-              a->scenario.c_str(), r.sim_time_s, r.failure_reason.c_str(), a->out.c_str());
+              a->scenario.c_str(), r.sim_time_s, usvsim::clean_line(r.failure_reason).c_str(),
+              a->out.c_str());
           return 1;
         }
         if (!a->quiet) {
           std::printf("%s: %s, %.1f s simulated in %.3f s (%.0fx real time)\n", r.scenario.c_str(),
                       r.completed ? "completed" : "not completed", r.sim_time_s, r.wall_time_s,
                       r.real_time_factor);
-          if (model->route && model->controller) {
-            std::printf(
-                "  rms_xte %.3f m, max_xte %.3f m, battery %.4f Ah motors (%.4f Ah with the hotel "
-                "load), time %.1f s, collisions %d\n",
-                r.metrics.rms_xte_m, r.metrics.max_xte_m, r.metrics.motor_Ah, r.metrics.total_Ah,
-                r.metrics.completion_time_s, r.metrics.collisions);
-          } else {
-            std::printf("  battery %.4f Ah motors (%.4f Ah with the hotel load), collisions %d\n",
-                        r.metrics.motor_Ah, r.metrics.total_Ah, r.metrics.collisions);
-          }
+          print_metrics(r.metrics);
           std::printf("  telemetry: %s/telemetry.csv, summary: %s/summary.json\n", a->out.c_str(),
                       a->out.c_str());
         }

@@ -178,16 +178,13 @@ class PySimulation {
     }
     const usvsim::RunResult& r = result_;
     py::dict d;
-    usvsim::for_each_summary_field(
-        r,
-        [&](const char* name, const auto& v) {
-          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<double>>) {
-            d[name] = copy_of(v);
-          } else {
-            d[name] = v;
-          }
-        },
-        true);
+    usvsim::for_each_summary_field(r, [&](const char* name, const auto& v) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<double>>) {
+        d[name] = copy_of(v);
+      } else {
+        d[name] = v;
+      }
+    });
     d["failure_reason"] = r.failure_reason;
     return d;
   }
@@ -319,7 +316,10 @@ py::list bench(const fs::path& suite_file, int jobs, std::optional<int> repeats,
     d["controller"] = r.controller_name;
     d["repetition"] = r.repetition;
     d["seed"] = r.seed;
-    usvsim::for_each_scalar_metric(m, [&](const char* name, double v) { d[name] = v; });
+    for (const auto& f : usvsim::kRunMetricFields) {
+      if ((f.shown & usvsim::kNotInResults) == 0)
+        d[py::str(f.name.data(), f.name.size())] = m.*f.member;
+    }
     d["collisions"] = m.collisions;
     d["completed"] = r.result.completed;
     d["failed"] = r.result.failed;
@@ -488,6 +488,13 @@ void bind_runs(py::module_& m) {
         py::arg("timeout_s"), py::arg("write_outputs"));
   m.def("_route", &route, py::arg("scenario"), py::arg("ds"));
   m.def("plugin_search_path", &usvsim::plugin_search_path);
+  // The results.csv metric columns, in order (usvsim/metrics.hpp's table): bench()'s columns.
+  py::list metric_names;
+  for (const auto& f : usvsim::kRunMetricFields) {
+    if ((f.shown & usvsim::kNotInResults) == 0)
+      metric_names.append(py::str(f.name.data(), f.name.size()));
+  }
+  m.attr("RESULT_METRICS") = py::tuple(metric_names);
   m.attr("ABI_VERSION") = usvsim::abi_version_string(USVSIM_CONTROLLER_ABI_VERSION);
 }
 

@@ -223,9 +223,8 @@ def bench(suite: "str | os.PathLike[str]", jobs: int = 0, repeats: Optional[int]
     finally:
         if tmp:
             shutil.rmtree(tmp, ignore_errors=True)
-    names = ["case", "controller", "repetition", "seed", "rms_xte_m", "max_xte_m", "motor_Ah",
-             "total_Ah", "motor_Wh", "total_Wh", "completion_time_s", "control_effort_Ns", "collisions", "completed",
-             "failed", "reason"]
+    names = ["case", "controller", "repetition", "seed", *_usvsim.RESULT_METRICS, "collisions",
+             "completed", "failed", "reason"]
     if tmp is None:
         names.append("run_dir")
     table = {n: np.array([r[n] if n != "run_dir" else str(r[n]) for r in rows]) for n in names}

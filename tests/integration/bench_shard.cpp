@@ -7,8 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "support/cli.hpp"
 
@@ -168,6 +170,95 @@ TEST(BenchShard, BadShardAndSlurmValuesAreExit2) {
   EXPECT_EQ(usvsim("bench " + suite + " --shards 4 --out " + (d / "o").string(), log), 2);
   EXPECT_EQ(usvsim("bench merge --out " + (d / "o").string(), log), 2);  // no folders
   EXPECT_EQ(usvsim("bench", log), 2);
+}
+
+// `bench merge` checks every field of a shard.json as the loader checks a scenario: a tampered
+// value is refused (exit 2) with the file and the field named, before any of it is used.
+TEST(BenchShard, MergeRefusesTamperedValuesNamingFileAndField) {
+  const fs::path d = tmp("tampered");
+  const std::string suite = tiny_suite(d).string();
+  ASSERT_EQ(usvsim("bench " + suite + " --repeats 1 --duration 3 --filter calm/pid --jobs 1 " +
+                       "--no-figures --quiet --out " + (d / "s").string(),
+                   d / "run.log"),
+            0)
+      << slurp(d / "run.log");
+  const auto good = nlohmann::json::parse(slurp(d / "s/shard.json"));
+  struct Tamper {
+    const char* field;  // as the message names it
+    std::function<void(nlohmann::json&)> change;
+    const char* literal;  // replaces the string "@" in the dump: numbers JSON can hold
+    const char* why;
+  };
+  const std::vector<Tamper> tampers{
+      {"runs[0].metrics.rms_xte_m", [](auto& j) { j["runs"][0]["metrics"]["rms_xte_m"] = "nan"; },
+       nullptr, "expected a finite hex float string or null (no data), got \"nan\""},
+      {"runs[0].metrics.motor_Ah", [](auto& j) { j["runs"][0]["metrics"]["motor_Ah"] = "inf"; },
+       nullptr, "expected a finite hex float"},
+      {"runs[0].metrics.total_Ah", [](auto& j) { j["runs"][0]["metrics"]["total_Ah"] = 1.5; },
+       nullptr, "expected a finite hex float"},
+      {"runs[0].index", [](auto& j) { j["runs"][0]["index"] = "@"; }, "1180591620717411303424",
+       "expected an integer in [0, 0]"},  // 2^70
+      {"runs[0].index", [](auto& j) { j["runs"][0]["index"] = 0.5; }, nullptr,
+       "expected an integer in [0, 0], got 0.5"},
+      {"runs[0].repetition", [](auto& j) { j["runs"][0]["repetition"] = -1; }, nullptr,
+       "expected an integer in [0, "},
+      {"runs[0].seed", [](auto& j) { j["runs"][0]["seed"] = "12"; }, nullptr,
+       "expected an integer"},
+      {"runs[0].metrics.saturation_fraction[0]",
+       [](auto& j) { j["runs"][0]["metrics"]["saturation_fraction"][0] = "0x1p+1"; }, nullptr,
+       "the value 0x1p+1 (2) is above 1"},
+      {"runs[0].failed", [](auto& j) { j["runs"][0].erase("failed"); }, nullptr, "missing"},
+      {"planned_runs", [](auto& j) { j["planned_runs"] = "@"; }, "1e30", "expected an integer"},
+      {"wall_time_s", [](auto& j) { j["wall_time_s"] = -1.0; }, nullptr, "expected a finite"},
+  };
+  for (const auto& t : tampers) {
+    nlohmann::json j = good;
+    t.change(j);
+    std::string text = j.dump(1);
+    if (t.literal != nullptr) {
+      const auto p = text.find("\"@\"");
+      ASSERT_NE(p, std::string::npos);
+      text.replace(p, 3, t.literal);
+    }
+    const fs::path bad = d / "bad";
+    fs::remove_all(bad);
+    fs::create_directories(bad);
+    std::ofstream(bad / "shard.json") << text;
+    const fs::path log = d / "merge.log";
+    EXPECT_EQ(
+        usvsim("bench merge " + bad.string() + " --no-figures --out " + (d / "m").string(), log), 2)
+        << t.field << ": " << slurp(log);
+    const std::string expect = (bad / "shard.json").string() + ": " + t.field + ": " + t.why;
+    EXPECT_NE(slurp(log).find(expect), std::string::npos) << expect << "\n" << slurp(log);
+  }
+  // The shard as written merges.
+  EXPECT_EQ(
+      usvsim("bench merge " + (d / "s").string() + " --no-figures --out " + (d / "m").string(),
+             d / "merge.log"),
+      0)
+      << slurp(d / "merge.log");
+}
+
+// --repeats and the plan are bounded: a clear error that gives the limit, exit 2, instead of
+// running out of memory.
+TEST(BenchShard, RepeatsAndThePlanAreBounded) {
+  const fs::path d = tmp("bounded");
+  const std::string suite = tiny_suite(d).string();
+  const fs::path log = d / "log";
+  EXPECT_EQ(
+      usvsim("bench " + suite + " --quiet --out " + (d / "o").string() + " --repeats 100000000",
+             log),
+      2);
+  EXPECT_NE(slurp(log).find("--repeats must be an integer in [1, 100000]"), std::string::npos)
+      << slurp(log);
+  // 4 pairs x 50000 repetitions: each bound alone holds, the plan does not.
+  EXPECT_EQ(
+      usvsim("bench " + suite + " --quiet --out " + (d / "o").string() + " --repeats 50000", log),
+      2);
+  EXPECT_NE(slurp(log).find("4 case x controller pair(s) x 50000 repetitions (200000 runs), "
+                            "more than the 100000 runs a bench may plan"),
+            std::string::npos)
+      << slurp(log);
 }
 
 TEST(BenchShard, SlurmWritesAnArrayJobAndADependentMerge) {

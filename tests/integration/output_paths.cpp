@@ -89,7 +89,7 @@ TEST(OutputPaths, EmptyOutAndBadCliValuesAreRefused) {
        "--seed: must be an integer in [0, 9223372036854775807]"},
       {"bench " + suite + " --out ''", "--out must not be empty"},
       {"bench " + suite + " --repeats 0 --out " + (dir / "b").string(),
-       "--repeats must be an integer >= 1"},
+       "--repeats must be an integer in [1, 100000]"},
       {"bench " + suite + " --duration inf --out " + (dir / "b").string(),
        "--duration must be a finite"},
       {"bench " + suite + " --timeout -1 --out " + (dir / "b").string(),

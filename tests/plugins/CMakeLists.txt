@@ -69,3 +69,7 @@ if(TARGET integration_example_plugin)
   target_compile_definitions(integration_example_plugin PRIVATE
     USVSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
 endif()
+# hostile_text: its step fails with an error text full of Markdown, CSV and terminal structure.
+usvsim_test_plugin(usvsim_controller_hostile_text hostile_text_plugin.c
+  integration_bench_failed_runs)
+target_link_libraries(usvsim_controller_hostile_text PRIVATE usvsim_controller_abi)

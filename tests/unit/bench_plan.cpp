@@ -191,4 +191,82 @@ TEST(SuiteIdentity, DependsOnThePlanNotOnTheRun) {
   EXPECT_NE(usvsim::suite_identity(suite, dur), id);
 }
 
+// Every run of ADRC failed, one by a crash (no metrics at all: NaN), one in-process (metrics up
+// to the failure): ADRC has no mean, shown as "—" with the failures, never as 0.
+TEST(BenchOutputs, AControllerWhoseRunsAllFailedHasNoMean) {
+  const auto suite = suite_of(1, 2, 2);
+  usvsim::BenchOptions o;
+  o.out_dir = usvsim_test::tmp("bench_all_failed");
+  auto rep = known_report(suite, o);
+  rep.runs[2].result.failed = true;
+  rep.runs[2].result.failure_reason = "step failed";
+  rep.runs[3].result.metrics = usvsim::RunMetrics{};  // a crash: the parent has no metrics
+  rep.failed = 2;
+  usvsim::write_bench_outputs(suite, o, rep);
+  const std::string results = slurp(o.out_dir / "results.csv");
+  EXPECT_THAT(results, HasSubstr("calm,adrc,1,12,,,,,,,,,,,,0,0,1,"));  // crash: empty cells
+  EXPECT_THAT(results, HasSubstr("calm,adrc,0,11,1,2,3,3.5,"));         // in-process: kept
+  const std::string summary = slurp(o.out_dir / "summary.csv");
+  EXPECT_THAT(summary, HasSubstr("calm,adrc,2,2,,,,,"));
+  EXPECT_THAT(slurp(o.out_dir / "stats.csv"), HasSubstr("calm,adrc,rms_xte_m,0,,,,pid,0,"));
+  const std::string report = slurp(o.out_dir / "report.md");
+  EXPECT_THAT(report, HasSubstr("| calm | adrc | 2 | — (2 failed) | — | — (2 failed) |"));
+  EXPECT_THAT(report, ::testing::Not(HasSubstr("0 (0–0)")));
+  std::istringstream table(usvsim::bench_summary_table(rep));
+  std::string line, adrc;
+  while (std::getline(table, line)) {
+    if (line.rfind("calm  adrc", 0) == 0) adrc = line;
+  }
+  EXPECT_THAT(adrc, HasSubstr("—")) << usvsim::bench_summary_table(rep);
+  EXPECT_THAT(adrc, ::testing::Not(HasSubstr("0.000")));
+}
+
+// Names longer than any fixed column still leave two spaces before the next column.
+TEST(BenchSummary, LongNamesDoNotRunTogether) {
+  auto suite = suite_of(1, 2, 1);
+  suite.cases[0].name = "a_case_name_longer_than_fifteen";
+  suite.controllers[1].name = "a_controller_called_long";
+  usvsim::BenchOptions o;
+  usvsim::BenchReport rep;
+  rep.runs = usvsim::plan_bench(suite, o);
+  for (auto& r : rep.runs) r.result.metrics.rms_xte_m = 1.0;
+  const std::string table = usvsim::bench_summary_table(rep);
+  EXPECT_THAT(table, HasSubstr("a_case_name_longer_than_fifteen  a_controller_called_long  "))
+      << table;
+  EXPECT_THAT(table, HasSubstr("a_case_name_longer_than_fifteen  pid  ")) << table;
+}
+
+// report.md links the figures only when they are drawn.
+TEST(BenchOutputs, ReportLinksFiguresOnlyWhenDrawn) {
+  const auto suite = suite_of(1, 2, 2);
+  usvsim::BenchOptions o;
+  o.out_dir = usvsim_test::tmp("bench_figures");
+  const auto rep = known_report(suite, o);
+  o.figures = false;
+  usvsim::write_bench_outputs(suite, o, rep);
+  EXPECT_THAT(slurp(o.out_dir / "report.md"), ::testing::Not(HasSubstr("figures/")));
+  o.figures = true;
+  usvsim::write_bench_report_md(suite, o, rep);
+  EXPECT_THAT(slurp(o.out_dir / "report.md"), HasSubstr("](figures/xte.png)"));
+}
+
+// The plan is bounded before it is allocated: the error gives its size and the limit.
+TEST(PlanBench, APlanOverTheLimitIsRefusedWithTheLimit) {
+  const auto suite = suite_of(2, 3, 1);
+  usvsim::BenchOptions o;
+  o.repeats = 100000000;
+  try {
+    (void)usvsim::plan_bench(suite, o);
+    ADD_FAILURE() << "no error";
+  } catch (const usvsim::BenchPlanError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("6 case x controller pair(s) x 100000000 repetitions"));
+    EXPECT_THAT(e.what(), HasSubstr(std::to_string(usvsim::kMaxPlannedRuns)));
+  }
+  o.repeats = static_cast<int>(usvsim::kMaxPlannedRuns / 6);  // at the limit: planned
+  EXPECT_EQ(usvsim::plan_bench(suite, o).size(), usvsim::kMaxPlannedRuns / 6 * 6);
+  o.filter = "calm/pid";  // the filter counts: 1 pair
+  o.repeats = static_cast<int>(usvsim::kMaxPlannedRuns);
+  EXPECT_EQ(usvsim::plan_bench(suite, o).size(), usvsim::kMaxPlannedRuns);
+}
+
 }  // namespace

@@ -122,3 +122,26 @@ TEST(BenchStats, BootstrapIsSeededAndMatchesTheNormalIntervalForLargeSamples) {
 }
 
 }  // namespace
+
+namespace {
+
+// A metric without data is NaN: it is left out of a mean, a CI and a paired test, never a 0.
+TEST(BenchStats, MissingValuesAreLeftOutNotCountedAsZero) {
+  const double nan = std::nan("");
+  const auto ci = st::bootstrap_mean_ci({2.0, nan, 4.0, nan}, 5);
+  EXPECT_EQ(ci.n, 2);
+  EXPECT_DOUBLE_EQ(ci.mean, 3.0);
+  EXPECT_EQ(ci.lo, st::bootstrap_mean_ci({2.0, 4.0}, 5).lo);
+  const auto none = st::bootstrap_mean_ci({nan, nan}, 5);
+  EXPECT_EQ(none.n, 0);
+  EXPECT_TRUE(std::isnan(none.mean));
+  // The pairs (1, 0) and (3, 1) with data; (nan, 5) and (7, nan) left out.
+  const auto t = st::paired_t_test({1.0, nan, 3.0, 7.0}, {0.0, 5.0, 1.0, nan});
+  const auto ref = st::paired_t_test({1.0, 3.0}, {0.0, 1.0});
+  EXPECT_EQ(t.n, 2);
+  EXPECT_DOUBLE_EQ(t.mean_diff, 1.5);
+  EXPECT_EQ(t.p, ref.p);
+  EXPECT_TRUE(std::isnan(st::paired_t_test({nan}, {1.0}).mean_diff));
+}
+
+}  // namespace

@@ -44,3 +44,41 @@ TEST(Metrics, EffortSaturationAndTheBanksBatteryFigures) {
 }
 
 }  // namespace
+
+namespace {
+
+// A run that was never on its path has no XTE: NaN (no data), not a perfect 0.
+TEST(Metrics, NoPathSampleMeansNoXteNotZero) {
+  usvsim::MetricsAccumulator acc(1);
+  const std::array<double, 1> t{10.0};
+  const std::array<bool, 1> s{false};
+  for (int k = 0; k < 100; ++k) acc.add(0.01, 5.0, false, t, s);
+  const auto m = acc.result(1.0, 0, false, {0.1, 0.2, 1.0, 2.0});
+  EXPECT_TRUE(std::isnan(m.rms_xte_m));
+  EXPECT_TRUE(std::isnan(m.max_xte_m));
+  EXPECT_EQ(m.path_time_s, 0.0);
+  EXPECT_EQ(m.motor_Ah, 0.1);  // the other metrics have their data
+}
+
+// A RunMetrics nobody filled (a run whose process died) has no data in any scalar metric.
+TEST(Metrics, UnfilledMetricsHaveNoData) {
+  usvsim::for_each_scalar_metric(
+      usvsim::RunMetrics{}, [](const char* name, double v) { EXPECT_TRUE(std::isnan(v)) << name; });
+}
+
+// The table: every row found by its name and by its member, units in the names' suffixes.
+TEST(Metrics, TheFieldTableFindsEachMetricByNameAndMember) {
+  for (const auto& f : usvsim::kRunMetricFields) {
+    EXPECT_TRUE(usvsim::find_metric(f.name) == &f) << f.name;
+    EXPECT_TRUE(&usvsim::metric_field(f.member) == &f) << f.name;
+    EXPECT_FALSE(f.doc.empty()) << f.name;
+    EXPECT_FALSE(f.label.empty()) << f.name;
+  }
+  EXPECT_EQ(usvsim::find_metric("no_such_metric"), nullptr);
+  const usvsim::MetricField* motor = usvsim::find_metric("motor_Ah");
+  ASSERT_NE(motor, nullptr);
+  EXPECT_TRUE(motor->member == &usvsim::RunMetrics::motor_Ah);
+  EXPECT_EQ(usvsim::metric_field(&usvsim::RunMetrics::rms_xte_m).unit, "m");
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 #include "usvsim/bench.hpp"
 
 #include "usvsim/isolation.hpp"
+#include "usvsim/outside_text.hpp"
 
 #include <fnmatch.h>
 #include <unistd.h>
@@ -48,6 +49,24 @@ std::map<std::string, std::string> folder_names(const std::vector<std::string>& 
   return out;
 }
 
+bool selected(const BenchOptions& options, const std::string& key) {
+  return options.filter.empty() || fnmatch(options.filter.c_str(), key.c_str(), 0) == 0;
+}
+
+void check_plan_size(const SuiteSpec& suite, const BenchOptions& options, int reps) {
+  size_t pairs = 0;
+  for (const auto& c : suite.cases) {
+    for (const auto& ctrl : suite.controllers) pairs += selected(options, c.name + "/" + ctrl.name);
+  }
+  const auto r = static_cast<size_t>(std::max(reps, 0));
+  if (pairs > 0 && r > kMaxPlannedRuns / pairs) {
+    throw BenchPlanError("the plan has " + std::to_string(pairs) + " case x controller pair(s) x " +
+                         std::to_string(reps) + " repetitions (" + std::to_string(pairs * r) +
+                         " runs), more than the " + std::to_string(kMaxPlannedRuns) +
+                         " runs a bench may plan: use fewer repetitions (--repeats) or --filter");
+  }
+}
+
 }  // namespace
 
 std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& options) {
@@ -58,10 +77,11 @@ std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& opt
   const auto case_dirs = folder_names(case_names);
   const auto ctrl_dirs = folder_names(ctrl_names);
   const int reps = options.repeats.value_or(suite.repetitions);
+  check_plan_size(suite, options, reps);
   for (const auto& c : suite.cases) {
     for (const auto& ctrl : suite.controllers) {
       const std::string key = c.name + "/" + ctrl.name;
-      if (!options.filter.empty() && fnmatch(options.filter.c_str(), key.c_str(), 0) != 0) continue;
+      if (!selected(options, key)) continue;
       for (int i = 0; i < reps; ++i) {
         BenchRun r;
         r.plan_index = runs.size();
@@ -212,6 +232,10 @@ BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options) {
   auto results = run_isolated(jobs_list, iso);
   for (size_t i = 0; i < n; ++i) {
     report.runs[i].result = std::move(results[i].result);
+    // The supervisor's reasons quote the plugin name and call from memory the run's process
+    // shares (and could have overwritten): one clean line, as the plugin's own text is.
+    auto& reason = report.runs[i].result.failure_reason;
+    reason = clean_line(reason, 1u << 16);
     report.runs[i].result.seed = report.runs[i].seed;
     report.runs[i].interrupted = results[i].interrupted;
   }

@@ -3,6 +3,7 @@
 #include "usvsim/bench.hpp"
 
 #include "usvsim/bench_stats.hpp"
+#include "usvsim/outside_text.hpp"
 #include "usvsim/telemetry.hpp"
 
 #include <algorithm>
@@ -21,8 +22,11 @@ std::string fmt(double v, int precision = 6) {
   return os.str();
 }
 
+// A number in a CSV cell: empty when there is no data (NaN).
+std::string csv_num(double v, int precision) { return std::isnan(v) ? "" : fmt(v, precision); }
+
 struct Stat {
-  double mean = 0.0, min = 0.0, max = 0.0;
+  double mean = kNoData, min = kNoData, max = kNoData;  // kNoData when n = 0
   int n = 0;
 };
 
@@ -42,6 +46,7 @@ Stat stat_of(const std::vector<double>& v) {
 struct Group {
   std::string case_name, controller;
   std::vector<const BenchRun*> runs;
+  int failed = 0;
 };
 
 std::vector<Group> group_runs(const BenchReport& report) {
@@ -51,33 +56,38 @@ std::vector<Group> group_runs(const BenchReport& report) {
       return g.case_name == r.case_name && g.controller == r.controller_name;
     });
     if (it == groups.end()) {
-      groups.push_back({r.case_name, r.controller_name, {}});
+      groups.push_back({r.case_name, r.controller_name, {}, 0});
       it = groups.end() - 1;
     }
     it->runs.push_back(&r);
+    it->failed += r.result.failed ? 1 : 0;
   }
   return groups;
 }
 
-using MetricFn = double (*)(const BenchRun&);
-struct MetricDef {
-  const char* name;
-  MetricFn fn;
-};
-const MetricDef kMetrics[] = {
-    {"rms_xte_m", [](const BenchRun& r) { return r.result.metrics.rms_xte_m; }},
-    {"max_xte_m", [](const BenchRun& r) { return r.result.metrics.max_xte_m; }},
-    {"motor_Ah", [](const BenchRun& r) { return r.result.metrics.motor_Ah; }},
-    {"completion_time_s", [](const BenchRun& r) { return r.result.metrics.completion_time_s; }},
-    {"control_effort_Ns", [](const BenchRun& r) { return r.result.metrics.control_effort_Ns; }},
-    {"total_Ah", [](const BenchRun& r) { return r.result.metrics.total_Ah; }},
-};
+// A run's value of a metric as the statistics see it: kNoData for a failed run (its metrics
+// stop at the failure) and where the run has no data.
+double value_of(const BenchRun& r, const MetricField& md) {
+  return r.result.failed ? kNoData : r.result.metrics.*md.member;
+}
 
-// Mean, min and max over the group's successful runs (n = 0 when every run failed).
-Stat group_stat(const Group& g, MetricFn fn) {
+// The metrics of summary.csv and stats.csv, in their column order.
+std::vector<const MetricField*> stats_metrics() {
+  std::vector<const MetricField*> v;
+  for (const auto& md : kRunMetricFields) {
+    if (md.stats_column > 0) v.push_back(&md);
+  }
+  std::sort(v.begin(), v.end(), [](const MetricField* a, const MetricField* b) {
+    return a->stats_column < b->stats_column;
+  });
+  return v;
+}
+
+// Mean, min and max over the group's runs with data (n = 0 when none has: every run failed).
+Stat group_stat(const Group& g, const MetricField& md) {
   std::vector<double> v;
   for (const auto* r : g.runs) {
-    if (!r->result.failed) v.push_back(fn(*r));
+    if (const double x = value_of(*r, md); has_data(x)) v.push_back(x);
   }
   return stat_of(v);
 }
@@ -94,35 +104,75 @@ std::string change_pct(const Stat& value, const Stat& baseline) {
   return fmt(100.0 * (value.mean - baseline.mean) / baseline.mean, 4);
 }
 
+// Columns of a text table, padded to the widest cell (in characters, so that "—" is one) with
+// two spaces between columns: long names never run into the next column.
+class TextTable {
+ public:
+  void row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
+  // `left`: columns aligned left (the names); the others are aligned right.
+  std::string str(size_t left) const {
+    std::vector<size_t> w;
+    for (const auto& r : rows_) {
+      w.resize(std::max(w.size(), r.size()), 0);
+      for (size_t i = 0; i < r.size(); ++i) w[i] = std::max(w[i], chars(r[i]));
+    }
+    std::string out;
+    for (const auto& r : rows_) {
+      std::string line;
+      for (size_t i = 0; i < r.size(); ++i) {
+        const std::string pad(w[i] - chars(r[i]), ' ');
+        if (i > 0) line += "  ";
+        line += i < left ? r[i] + pad : pad + r[i];
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out += line + "\n";
+    }
+    return out;
+  }
+
+ private:
+  static size_t chars(const std::string& s) {
+    size_t n = 0;
+    for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+    return n;
+  }
+  std::vector<std::vector<std::string>> rows_;
+};
+
+std::string fixed(double v, int decimals) {
+  if (std::isnan(v)) return "—";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(decimals) << v;
+  return os.str();
+}
+
 }  // namespace
 
 std::string bench_summary_table(const BenchReport& report) {
   const auto groups = group_runs(report);
-  std::ostringstream os;
-  os << std::left << std::setw(15) << "case" << std::setw(10) << "ctrl" << std::right
-     << std::setw(6) << "runs" << std::setw(12) << "rms_xte_m" << std::setw(10) << "vs_pid%"
-     << std::setw(12) << "max_xte_m" << std::setw(12) << "motor_Ah" << std::setw(10) << "vs_pid%"
-     << std::setw(10) << "time_s" << std::setw(8) << "failed"
-     << "\n";
-  for (const auto& g : groups) {
-    const Stat xte = group_stat(g, kMetrics[0].fn), mx = group_stat(g, kMetrics[1].fn);
-    const Stat bat = group_stat(g, kMetrics[2].fn), tm = group_stat(g, kMetrics[3].fn);
-    const Group* b = baseline_of(groups, g);
-    std::string dx, db;
-    if (b && b != &g) {
-      dx = change_pct(xte, group_stat(*b, kMetrics[0].fn));
-      db = change_pct(bat, group_stat(*b, kMetrics[2].fn));
-    }
-    int failed = 0;
-    for (const auto* r : g.runs) failed += r->result.failed ? 1 : 0;
-    os << std::left << std::setw(15) << g.case_name << std::setw(10) << g.controller << std::right
-       << std::setw(6) << g.runs.size() << std::setw(12) << std::fixed << std::setprecision(3)
-       << xte.mean << std::setw(10) << dx << std::setw(12) << mx.mean << std::setw(12)
-       << std::setprecision(4) << bat.mean << std::setw(10) << db << std::setw(10)
-       << std::setprecision(1) << tm.mean << std::setw(8) << failed << "\n";
-    os.unsetf(std::ios::fixed);
+  TextTable t;
+  std::vector<std::string> head{"case", "ctrl", "runs"};
+  for (const auto& md : kRunMetricFields) {
+    if ((md.shown & kSummaryTable) == 0) continue;
+    head.emplace_back(md.name);
+    if ((md.shown & kVsBaseline) != 0) head.emplace_back("vs_pid%");
   }
-  return os.str();
+  head.emplace_back("failed");
+  t.row(head);
+  for (const auto& g : groups) {
+    const Group* b = baseline_of(groups, g);
+    std::vector<std::string> row{g.case_name, g.controller, std::to_string(g.runs.size())};
+    for (const auto& md : kRunMetricFields) {
+      if ((md.shown & kSummaryTable) == 0) continue;
+      const Stat s = group_stat(g, md);
+      row.push_back(fixed(s.mean, md.decimals));
+      if ((md.shown & kVsBaseline) != 0)
+        row.push_back(b && b != &g ? change_pct(s, group_stat(*b, md)) : "");
+    }
+    row.push_back(std::to_string(g.failed));
+    t.row(row);
+  }
+  return t.str(2);
 }
 
 namespace {
@@ -135,23 +185,25 @@ size_t thruster_columns(const BenchReport& report) {
   return n_thr;
 }
 
-// results.csv: one line per run.
+// results.csv: one line per run; a metric without data is an empty cell.
 void write_results_csv(const BenchOptions& options, const BenchReport& report, size_t n_thr) {
   const auto file = options.out_dir / "results.csv";
   std::ostringstream f;
-  f << "case,controller,repetition,seed,rms_xte_m,max_xte_m,motor_Ah,total_Ah,motor_Wh,total_Wh,"
-       "completion_time_s,control_effort_Ns";
+  f << "case,controller,repetition,seed";
+  for (const auto& md : kRunMetricFields) {
+    if ((md.shown & kNotInResults) == 0) f << ',' << md.name;
+  }
   for (size_t i = 0; i < n_thr; ++i) f << ",saturation_" << i;
   f << ",collisions,completed,failed,reason,run_dir\n";
   for (const auto& r : report.runs) {
     const auto& m = r.result.metrics;
     f << csv_field(r.case_name) << ',' << csv_field(r.controller_name) << ',' << r.repetition << ','
-      << r.seed << ',' << fmt(m.rms_xte_m, 9) << ',' << fmt(m.max_xte_m, 9) << ','
-      << fmt(m.motor_Ah, 9) << ',' << fmt(m.total_Ah, 9) << ',' << fmt(m.motor_Wh, 9) << ','
-      << fmt(m.total_Wh, 9) << ',' << fmt(m.completion_time_s, 9) << ','
-      << fmt(m.control_effort_Ns, 9);
+      << r.seed;
+    for (const auto& md : kRunMetricFields) {
+      if ((md.shown & kNotInResults) == 0) f << ',' << csv_num(m.*md.member, 9);
+    }
     for (size_t i = 0; i < n_thr; ++i) {
-      f << ',' << (i < m.saturation_fraction.size() ? fmt(m.saturation_fraction[i], 9) : "");
+      f << ',' << (i < m.saturation_fraction.size() ? csv_num(m.saturation_fraction[i], 9) : "");
     }
     std::string reason = r.result.failure_reason;
     std::replace(reason.begin(), reason.end(), ',', ';');
@@ -163,30 +215,45 @@ void write_results_csv(const BenchOptions& options, const BenchReport& report, s
   write_file_checked(file, f.str());
 }
 
-// summary.csv: one line per case x controller.
+// summary.csv: one line per case x controller; a metric without data (every run failed) has
+// empty cells.
 void write_summary_csv(const BenchOptions& options, const std::vector<Group>& groups) {
   const auto file = options.out_dir / "summary.csv";
+  const auto metrics = stats_metrics();
   std::ostringstream f;
   f << "case,controller,runs,failed";
-  for (const auto& md : kMetrics) {
-    f << ',' << md.name << "_mean," << md.name << "_min," << md.name << "_max," << md.name
+  for (const auto* md : metrics) {
+    f << ',' << md->name << "_mean," << md->name << "_min," << md->name << "_max," << md->name
       << "_change_vs_pid_pct";
   }
   f << '\n';
   for (const auto& g : groups) {
-    int failed = 0;
-    for (const auto* r : g.runs) failed += r->result.failed ? 1 : 0;
     f << csv_field(g.case_name) << ',' << csv_field(g.controller) << ',' << g.runs.size() << ','
-      << failed;
+      << g.failed;
     const Group* b = baseline_of(groups, g);
-    for (const auto& md : kMetrics) {
-      const Stat s = group_stat(g, md.fn);
-      f << ',' << fmt(s.mean, 9) << ',' << fmt(s.min, 9) << ',' << fmt(s.max, 9) << ','
-        << ((b && b != &g) ? change_pct(s, group_stat(*b, md.fn)) : "");
+    for (const auto* md : metrics) {
+      const Stat s = group_stat(g, *md);
+      f << ',' << csv_num(s.mean, 9) << ',' << csv_num(s.min, 9) << ',' << csv_num(s.max, 9) << ','
+        << ((b && b != &g) ? change_pct(s, group_stat(*b, *md)) : "");
     }
     f << '\n';
   }
   write_file_checked(file, f.str());
+}
+
+// A Markdown table cell: text from a file, escaped.
+std::string md_text(const std::string& s) { return markdown_inline(clean_line(s)); }
+
+// A number in report.md: 4 significant digits, and at least 2 decimals (587.45 s).
+std::string md_num(double v) {
+  const double mag = std::abs(v) >= 1.0 ? std::floor(std::log10(std::abs(v))) + 1.0 : 0.0;
+  return fmt(v, std::max(4, static_cast<int>(mag) + 2));
+}
+
+// A mean in report.md: "—" and the failures when no run has the value.
+std::string md_mean(const Stat& s, const Group& g) {
+  if (s.n > 0) return md_num(s.mean);
+  return g.failed > 0 ? "— (" + std::to_string(g.failed) + " failed)" : "—";
 }
 
 // report.md: the title and what the runs were (interrupted, merged, one shard).
@@ -211,37 +278,55 @@ void report_md_head(std::ostream& f, const SuiteSpec& suite, const BenchOptions&
   }
 }
 
-// report.md: the summary table, one row per case x controller.
+// report.md: the summary table, one row per case x controller: each kSummaryTable metric's
+// mean, with its min–max and change against the baseline when it is kVsBaseline.
 void report_md_summary(std::ostream& f, const std::vector<Group>& groups) {
   f << "## Summary (mean over repetitions; change against the PID baseline)\n\n";
-  f << "| case | controller | runs | RMS XTE [m] (min–max) | Δ vs PID | max XTE [m] | motor "
-       "battery [Ah] (min–max) | Δ vs PID | "
-       "completion [s] |\n|---|---|---|---|---|---|---|---|---|\n";
+  f << "| case | controller | runs |";
+  std::string rule = "|---|---|---|";
+  for (const auto& md : kRunMetricFields) {
+    if ((md.shown & kSummaryTable) == 0) continue;
+    const bool vs = (md.shown & kVsBaseline) != 0;
+    f << ' ' << md.label << " [" << md.unit << "]" << (vs ? " (min–max) | Δ vs PID |" : " |");
+    rule += vs ? "---|---|" : "---|";
+  }
+  f << "\n" << rule << "\n";
   for (const auto& g : groups) {
-    const Stat x = group_stat(g, kMetrics[0].fn), mx = group_stat(g, kMetrics[1].fn);
-    const Stat bat = group_stat(g, kMetrics[2].fn), tm = group_stat(g, kMetrics[3].fn);
     const Group* b = baseline_of(groups, g);
-    const std::string dx =
-        (b && b != &g) ? change_pct(x, group_stat(*b, kMetrics[0].fn)) + " %" : "—";
-    const std::string db =
-        (b && b != &g) ? change_pct(bat, group_stat(*b, kMetrics[2].fn)) + " %" : "—";
-    f << "| " << g.case_name << " | " << g.controller << " | " << g.runs.size() << " | "
-      << fmt(x.mean, 4) << " (" << fmt(x.min, 4) << "–" << fmt(x.max, 4) << ") | " << dx << " | "
-      << fmt(mx.mean, 4) << " | " << fmt(bat.mean, 4) << " (" << fmt(bat.min, 4) << "–"
-      << fmt(bat.max, 4) << ") | " << db << " | " << fmt(tm.mean, 5) << " |\n";
+    f << "| " << md_text(g.case_name) << " | " << md_text(g.controller) << " | " << g.runs.size()
+      << " |";
+    for (const auto& md : kRunMetricFields) {
+      if ((md.shown & kSummaryTable) == 0) continue;
+      const Stat s = group_stat(g, md);
+      f << ' ' << md_mean(s, g);
+      if ((md.shown & kVsBaseline) == 0) {
+        f << " |";
+        continue;
+      }
+      if (s.n > 0) f << " (" << md_num(s.min) << "–" << md_num(s.max) << ")";
+      const std::string d = (b && b != &g) ? change_pct(s, group_stat(*b, md)) : "";
+      f << " | " << (d.empty() ? "—" : d + " %") << " |";
+    }
+    f << "\n";
   }
 }
 
-// report.md: the figures tools/plot_bench.py draws, and the thruster saturation table.
-void report_md_figures_and_saturation(std::ostream& f, const std::vector<Group>& groups,
-                                      size_t n_thr) {
-  f << "\n## Figures\n\n"
-       "![RMS cross-track error](figures/xte.png)\n\n"
-       "![Motor battery use](figures/battery.png)\n\n"
-       "![Trajectories](figures/trajectories.png)\n\n"
-       "![ADRC disturbance estimates z3 (adrc, adrc_model)](figures/z3.png)\n\n"
-       "![RMS XTE against motor Ah, one point per run](figures/pareto.png)\n\n"
-       "![Paired change against PID, 95 % CI](figures/paired.png)\n\n";
+// report.md: the figures tools/report.py draws (when options.figures), and the thruster
+// saturation table.
+void report_md_figures_and_saturation(std::ostream& f, const BenchOptions& options,
+                                      const std::vector<Group>& groups, size_t n_thr) {
+  f << "\n## Figures\n\n";
+  if (options.figures) {
+    f << "![RMS cross-track error](figures/xte.png)\n\n"
+         "![Motor battery use](figures/battery.png)\n\n"
+         "![Trajectories](figures/trajectories.png)\n\n"
+         "![ADRC disturbance estimates z3 (adrc, adrc_model)](figures/z3.png)\n\n"
+         "![RMS XTE against motor Ah, one point per run](figures/pareto.png)\n\n"
+         "![Paired change against PID, 95 % CI](figures/paired.png)\n\n";
+  } else {
+    f << "Not drawn. `tools/report.py DIR` draws them from this folder (it needs the runs' "
+         "telemetry).\n\n";
+  }
   f << "## Thruster saturation (fraction of path time at a limit, mean; thrusters in the "
        "vessel's order)\n\n| case | controller |";
   for (size_t i = 0; i < n_thr; ++i) f << " thruster " << i << " |";
@@ -249,15 +334,15 @@ void report_md_figures_and_saturation(std::ostream& f, const std::vector<Group>&
   for (size_t i = 0; i < n_thr; ++i) f << "---|";
   f << "\n";
   for (const auto& g : groups) {
-    f << "| " << g.case_name << " | " << g.controller << " |";
+    f << "| " << md_text(g.case_name) << " | " << md_text(g.controller) << " |";
     for (size_t i = 0; i < n_thr; ++i) {
       std::vector<double> v;
       for (const auto* r : g.runs) {
-        if (!r->result.failed && i < r->result.metrics.saturation_fraction.size()) {
-          v.push_back(r->result.metrics.saturation_fraction[i]);
-        }
+        const auto& sat = r->result.metrics.saturation_fraction;
+        if (!r->result.failed && i < sat.size() && has_data(sat[i])) v.push_back(sat[i]);
       }
-      f << ' ' << fmt(stat_of(v).mean, 3) << " |";
+      const Stat st = stat_of(v);
+      f << ' ' << (st.n > 0 ? fmt(st.mean, 3) : md_mean(st, g)) << " |";
     }
     f << "\n";
   }
@@ -276,7 +361,7 @@ void report_md_settings(std::ostream& f, const SuiteSpec& suite, const BenchOpti
     // The file's leading comment says which tuning it holds (tools/tune.py writes it).
     std::ifstream in(c.file);
     for (std::string line; std::getline(in, line) && line.rfind('#', 0) == 0;) {
-      f << "  > " << line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1) << "\n";
+      f << "  > " << md_text(line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1)) << "\n";
     }
   }
   f << "- repetitions: " << options.repeats.value_or(suite.repetitions) << ", seeds " << suite.seed
@@ -285,8 +370,8 @@ void report_md_settings(std::ostream& f, const SuiteSpec& suite, const BenchOpti
     f << "\n## Failed runs\n\n";
     for (const auto& r : report.runs) {
       if (r.result.failed) {
-        f << "- " << r.case_name << "/" << r.controller_name << " rep" << r.repetition << ": "
-          << r.result.failure_reason << "\n";
+        f << "- " << md_text(r.case_name) << "/" << md_text(r.controller_name) << " rep"
+          << r.repetition << ": " << md_text(r.result.failure_reason) << "\n";
       }
     }
   }
@@ -294,21 +379,25 @@ void report_md_settings(std::ostream& f, const SuiteSpec& suite, const BenchOpti
 
 }  // namespace
 
-void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
-                         const BenchReport& report) {
-  std::filesystem::create_directories(options.out_dir);
-  const size_t n_thr = thruster_columns(report);
-  write_results_csv(options, report, n_thr);
+void write_bench_report_md(const SuiteSpec& suite, const BenchOptions& options,
+                           const BenchReport& report) {
   const auto groups = group_runs(report);
-  write_summary_csv(options, groups);
-  write_file_checked(options.out_dir / "stats.csv", bench_stats_csv(report));
   std::ostringstream f;
   report_md_head(f, suite, options, report);
   report_md_summary(f, groups);
   f << "\n" << bench_stats_markdown(report);
-  report_md_figures_and_saturation(f, groups, n_thr);
+  report_md_figures_and_saturation(f, options, groups, thruster_columns(report));
   report_md_settings(f, suite, options, report);
   write_file_checked(options.out_dir / "report.md", f.str());
+}
+
+void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
+                         const BenchReport& report) {
+  std::filesystem::create_directories(options.out_dir);
+  write_results_csv(options, report, thruster_columns(report));
+  write_summary_csv(options, group_runs(report));
+  write_file_checked(options.out_dir / "stats.csv", bench_stats_csv(report));
+  write_bench_report_md(suite, options, report);
 }
 
 // --- Statistics ---
@@ -323,26 +412,26 @@ struct GroupStats {
   double baseline_mean = 0.0;  // baseline's mean over the paired seeds
 };
 
-GroupStats group_stats(const std::vector<Group>& groups, const Group& g, const MetricDef& md) {
+GroupStats group_stats(const std::vector<Group>& groups, const Group& g, const MetricField& md) {
   GroupStats s;
   std::vector<double> v;
   for (const auto* r : g.runs) {
-    if (!r->result.failed) v.push_back(md.fn(*r));
+    if (const double x = value_of(*r, md); has_data(x)) v.push_back(x);
   }
   // One bootstrap stream per group and metric, from their names: the same on every run.
-  s.ci = stats::bootstrap_mean_ci(v, stats::fnv1a(g.case_name + "/" + g.controller + "/" + md.name),
-                                  10000, 0.95);
+  s.ci = stats::bootstrap_mean_ci(
+      v, stats::fnv1a(g.case_name + "/" + g.controller + "/" + std::string(md.name)), 10000, 0.95);
   const Group* b = baseline_of(groups, g);
   if (b == nullptr || b == &g) return s;
   s.has_baseline = true;
-  // Pairs: the same seed (same sensor noise, gusts and wave realisation), both successful.
+  // Pairs: the same seed (same sensor noise, gusts and wave realisation), both with data.
   std::vector<double> a, base;
   for (const auto* r : g.runs) {
-    if (r->result.failed) continue;
+    if (!has_data(value_of(*r, md))) continue;
     for (const auto* q : b->runs) {
-      if (!q->result.failed && q->seed == r->seed) {
-        a.push_back(md.fn(*r));
-        base.push_back(md.fn(*q));
+      if (q->seed == r->seed && has_data(value_of(*q, md))) {
+        a.push_back(value_of(*r, md));
+        base.push_back(value_of(*q, md));
         break;
       }
     }
@@ -374,9 +463,9 @@ std::string bench_stats_csv(const BenchReport& report) {
   f << "case,controller,metric,n,mean,ci95_lo,ci95_hi,baseline,pairs,diff_mean,diff_ci95_lo,"
        "diff_ci95_hi,change_pct,change_ci95_lo_pct,change_ci95_hi_pct,t,p_paired_t,separated\n";
   for (const auto& g : groups) {
-    for (const auto& md : kMetrics) {
-      const GroupStats s = group_stats(groups, g, md);
-      f << csv_field(g.case_name) << ',' << csv_field(g.controller) << ',' << md.name << ','
+    for (const auto* md : stats_metrics()) {
+      const GroupStats s = group_stats(groups, g, *md);
+      f << csv_field(g.case_name) << ',' << csv_field(g.controller) << ',' << md->name << ','
         << s.ci.n << ',' << num(s.ci.mean, 9) << ',' << num(s.ci.lo, 9) << ',' << num(s.ci.hi, 9);
       if (s.has_baseline) {
         const auto& t = s.paired;
@@ -396,8 +485,10 @@ std::string bench_stats_csv(const BenchReport& report) {
 
 std::string bench_stats_markdown(const BenchReport& report) {
   const auto groups = group_runs(report);
-  const MetricDef* shown[] = {&kMetrics[0], &kMetrics[2]};  // RMS XTE, motor Ah
-  const char* label[] = {"RMS XTE", "motor Ah"};
+  std::vector<const MetricField*> shown;
+  for (const auto& md : kRunMetricFields) {
+    if ((md.shown & kVsBaseline) != 0) shown.push_back(&md);
+  }
   std::ostringstream f;
   f << "## Statistics (95 % confidence intervals, paired comparison with PID)\n\n"
        "Mean over the successful repetitions with a 95 % percentile-bootstrap interval (10 000 "
@@ -407,15 +498,21 @@ std::string bench_stats_markdown(const BenchReport& report) {
        "PID's mean over those seeds, with the 95 % Student-t interval of the mean difference "
        "and the two-sided p-value of the paired t-test (PID's mean treated as fixed in the %). "
        "All metrics are in `stats.csv`.\n\n";
-  f << "| case | controller | runs | RMS XTE [m] [95 % CI] | Δ XTE vs PID [95 % CI] | p | "
-       "motor battery [Ah] [95 % CI] | Δ motor Ah vs PID [95 % CI] | p |\n"
-       "|---|---|---|---|---|---|---|---|---|\n";
+  f << "| case | controller | runs |";
+  for (const auto* md : shown) {
+    f << ' ' << md->label << " [" << md->unit << "] [95 % CI] | Δ " << md->label
+      << " vs PID [95 % CI] | p |";
+  }
+  f << "\n|---|---|---|";
+  for (size_t k = 0; k < shown.size(); ++k) f << "---|---|---|";
+  f << "\n";
   std::vector<std::string> verdicts;
   for (const auto& g : groups) {
-    f << "| " << g.case_name << " | " << g.controller << " | " << g.runs.size() << " |";
-    for (int k = 0; k < 2; ++k) {
-      const GroupStats s = group_stats(groups, g, *shown[k]);
-      f << ' ' << num(s.ci.mean, 4);
+    f << "| " << md_text(g.case_name) << " | " << md_text(g.controller) << " | " << g.runs.size()
+      << " |";
+    for (const auto* md : shown) {
+      const GroupStats s = group_stats(groups, g, *md);
+      f << ' ' << (s.ci.n > 0 ? num(s.ci.mean, 4) : md_mean(Stat{}, g));
       if (std::isfinite(s.ci.lo)) f << " [" << fmt(s.ci.lo, 4) << ", " << fmt(s.ci.hi, 4) << "]";
       f << " |";
       if (!s.has_baseline) {
@@ -430,7 +527,8 @@ std::string bench_stats_markdown(const BenchReport& report) {
       }
       f << " | " << p_text(t.p) << " |";
       std::ostringstream v;
-      v << "- " << g.case_name << ", " << g.controller << " vs pid, " << label[k] << ": ";
+      v << "- " << md_text(g.case_name) << ", " << md_text(g.controller) << " vs pid, " << md->label
+        << ": ";
       if (t.n < 2) {
         v << "**cannot be decided**: " << t.n << " paired repetition(s); a paired test needs at "
           << "least 2.";
@@ -440,7 +538,7 @@ std::string bench_stats_markdown(const BenchReport& report) {
       } else {
         v << "**not separated** (p = " << p_text(t.p) << ", " << t.n << " pairs; the 95 % CI of "
           << "the change contains 0): " << t.n << " repetitions are too few to separate "
-          << g.controller << " from pid here";
+          << md_text(g.controller) << " from pid here";
         if (std::isfinite(t.n_for_power80)) {
           v << "; about " << static_cast<long>(t.n_for_power80)
             << " pairs would give 80 % power at the observed difference.";

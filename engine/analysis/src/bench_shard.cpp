@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,8 +12,10 @@
 #include <map>
 #include <sstream>
 
+#include "shard_manifest_check.hpp"
 #include "usvsim/bench.hpp"
 #include "usvsim/bench_stats.hpp"
+#include "usvsim/outside_text.hpp"
 #include "usvsim/telemetry.hpp"
 
 namespace usvsim {
@@ -22,23 +25,24 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// 2: the battery as motor_Ah/total_Ah and motor_Wh/total_Wh.
-constexpr const char* kFormat = "usvsim-bench-shard/2";
+// 3: a metric without data is null.
+constexpr const char* kFormat = "usvsim-bench-shard/3";
 
-// Doubles travel as C99 hex floats: exact, and NaN/inf survive (JSON numbers cannot hold them).
+// Doubles travel as C99 hex floats (exact, which JSON numbers are not); a metric without data
+// (NaN) is null.
 std::string hexf(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%a", v);
   return buf;
 }
 
+// A metric: its hex float, or null without data (NaN; JSON has no NaN).
+json metric_json(double v) { return std::isfinite(v) ? json(hexf(v)) : json(nullptr); }
+
+// The value of a field that check_shard_manifest has checked.
 double unhexf(const json& j) {
-  if (!j.is_string()) throw BenchMergeError("expected a hex float string, got " + j.dump());
-  const std::string s = j.get<std::string>();
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') throw BenchMergeError("bad number '" + s + "'");
-  return v;
+  if (j.is_null()) return kNoData;
+  return std::strtod(j.get_ref<const std::string&>().c_str(), nullptr);
 }
 
 std::string file_bytes(const fs::path& p) {
@@ -150,7 +154,11 @@ void write_shard_manifest(const SuiteSpec& suite, const BenchOptions& options,
   for (const auto& r : report.runs) {
     const auto& x = r.result.metrics;
     json sat = json::array();
-    for (const double v : x.saturation_fraction) sat.push_back(hexf(v));
+    for (const double v : x.saturation_fraction) sat.push_back(metric_json(v));
+    json metrics = {
+        {"saturation_fraction", sat}, {"collisions", x.collisions}, {"completed", x.completed}};
+    for (const auto& md : kRunMetricFields)
+      metrics[std::string(md.name)] = metric_json(x.*md.member);
     runs.push_back({
         {"index", r.plan_index},
         {"case", r.case_name},
@@ -165,19 +173,7 @@ void write_shard_manifest(const SuiteSpec& suite, const BenchOptions& options,
         {"completed", r.result.completed},
         {"failed", r.result.failed},
         {"reason", r.result.failure_reason},
-        {"metrics",
-         {{"rms_xte_m", hexf(x.rms_xte_m)},
-          {"max_xte_m", hexf(x.max_xte_m)},
-          {"motor_Ah", hexf(x.motor_Ah)},
-          {"total_Ah", hexf(x.total_Ah)},
-          {"completion_time_s", hexf(x.completion_time_s)},
-          {"control_effort_Ns", hexf(x.control_effort_Ns)},
-          {"motor_Wh", hexf(x.motor_Wh)},
-          {"total_Wh", hexf(x.total_Wh)},
-          {"path_time_s", hexf(x.path_time_s)},
-          {"saturation_fraction", sat},
-          {"collisions", x.collisions},
-          {"completed", x.completed}}},
+        {"metrics", metrics},
     });
   }
   m["runs"] = runs;
@@ -197,11 +193,13 @@ std::vector<json> read_manifests(const std::vector<fs::path>& shard_dirs, const 
     }
     try {
       manifests.push_back(json::parse(file_bytes(f)));
-      if (manifests.back().value("format", "") != kFormat) {
-        throw BenchMergeError(f.string() + ": not a " + std::string(kFormat) + " manifest");
-      }
     } catch (const json::exception& e) {
       throw BenchMergeError(f.string() + ": unreadable manifest: " + e.what());
+    }
+    try {
+      check_shard_manifest(manifests.back(), f.string(), kMaxPlannedRuns);
+    } catch (const std::invalid_argument& e) {
+      throw BenchMergeError(e.what());
     }
     std::error_code ec;
     if (fs::equivalent(d, out_dir, ec)) {
@@ -351,23 +349,16 @@ void check_no_run_missing(const std::vector<BenchRun>& plan, const std::vector<i
 
 // A run's result and metrics as write_shard_manifest recorded them.
 void read_run_result(const json& r, RunResult& res) {
-  res.controller = r.at("plugin").get<std::string>();
-  res.scenario = r.at("scenario").get<std::string>();
+  res.controller = clean_line(r.at("plugin").get<std::string>());
+  res.scenario = clean_line(r.at("scenario").get<std::string>());
   res.sim_time_s = unhexf(r.at("sim_time_s"));
   res.wall_time_s = unhexf(r.at("wall_time_s"));
   res.completed = r.at("completed").get<bool>();
   res.failed = r.at("failed").get<bool>();
-  res.failure_reason = r.at("reason").get<std::string>();
+  res.failure_reason = clean_line(r.at("reason").get<std::string>(), 1u << 16);
   const json& x = r.at("metrics");
-  res.metrics.rms_xte_m = unhexf(x.at("rms_xte_m"));
-  res.metrics.max_xte_m = unhexf(x.at("max_xte_m"));
-  res.metrics.motor_Ah = unhexf(x.at("motor_Ah"));
-  res.metrics.total_Ah = unhexf(x.at("total_Ah"));
-  res.metrics.completion_time_s = unhexf(x.at("completion_time_s"));
-  res.metrics.control_effort_Ns = unhexf(x.at("control_effort_Ns"));
-  res.metrics.motor_Wh = unhexf(x.at("motor_Wh"));
-  res.metrics.total_Wh = unhexf(x.at("total_Wh"));
-  res.metrics.path_time_s = unhexf(x.at("path_time_s"));
+  for (const auto& md : kRunMetricFields)
+    res.metrics.*md.member = unhexf(x.at(std::string(md.name)));
   for (const auto& v : x.at("saturation_fraction")) {
     res.metrics.saturation_fraction.push_back(unhexf(v));
   }

@@ -107,8 +107,12 @@ double student_t_quantile(double p, double df) {
   return 0.5 * (lo + hi);
 }
 
-MeanCI bootstrap_mean_ci(const std::vector<double>& values, uint64_t seed, int resamples,
+MeanCI bootstrap_mean_ci(const std::vector<double>& all_values, uint64_t seed, int resamples,
                          double level) {
+  std::vector<double> values;  // the ones with data: a NaN is missing, never a 0
+  for (const double v : all_values) {
+    if (!std::isnan(v)) values.push_back(v);
+  }
   MeanCI r;
   r.n = static_cast<int>(values.size());
   if (r.n == 0) {
@@ -137,8 +141,16 @@ MeanCI bootstrap_mean_ci(const std::vector<double>& values, uint64_t seed, int r
   return r;
 }
 
-PairedTest paired_t_test(const std::vector<double>& a, const std::vector<double>& b, double level) {
-  if (a.size() != b.size()) throw std::invalid_argument("paired_t_test: unequal lengths");
+PairedTest paired_t_test(const std::vector<double>& all_a, const std::vector<double>& all_b,
+                         double level) {
+  if (all_a.size() != all_b.size()) throw std::invalid_argument("paired_t_test: unequal lengths");
+  std::vector<double> a, b;  // the pairs with both values: a NaN is missing, never a 0
+  for (size_t i = 0; i < all_a.size(); ++i) {
+    if (!std::isnan(all_a[i]) && !std::isnan(all_b[i])) {
+      a.push_back(all_a[i]);
+      b.push_back(all_b[i]);
+    }
+  }
   PairedTest r;
   r.n = static_cast<int>(a.size());
   if (r.n == 0) {

@@ -26,8 +26,9 @@ void MetricsAccumulator::add(double dt, double xte, bool on_path, std::span<cons
 RunMetrics MetricsAccumulator::result(double completion_time_s, int collisions, bool completed,
                                       const hydro::ChargeUsed& used) const {
   RunMetrics m;
-  m.rms_xte_m = path_time_ > 0.0 ? std::sqrt(sum_xte2_dt_ / path_time_) : 0.0;
-  m.max_xte_m = max_xte_;
+  // No step on the path: no XTE sample, so no XTE (not a perfect 0).
+  m.rms_xte_m = path_time_ > 0.0 ? std::sqrt(sum_xte2_dt_ / path_time_) : kNoData;
+  m.max_xte_m = path_time_ > 0.0 ? max_xte_ : kNoData;
   m.motor_Ah = used.motor_Ah;
   m.total_Ah = used.total_Ah;
   m.motor_Wh = used.motor_Wh;

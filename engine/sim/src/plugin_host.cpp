@@ -5,6 +5,7 @@
 #include "plugin_host_internal.hpp"
 
 #include "usvsim/hydro/maneuvering3dof.hpp"
+#include "usvsim/outside_text.hpp"
 
 #include <dlfcn.h>
 #include <sys/mman.h>
@@ -43,6 +44,13 @@ constexpr uint32_t abi_major(uint32_t v) { return v >> 16u; }
 constexpr uint32_t abi_minor(uint32_t v) { return v & 0xffffu; }
 static_assert(abi_major(USVSIM_CONTROLLER_ABI_VERSION) == USVSIM_CONTROLLER_ABI_MAJOR);
 static_assert(abi_minor(USVSIM_CONTROLLER_ABI_VERSION) == USVSIM_CONTROLLER_ABI_MINOR);
+
+// The plugin's error text as the host passes it on: one clean line (usvsim/outside_text.hpp),
+// so that it cannot inject structure into report.md, records into CSV files or escape
+// sequences into the terminal.
+std::string plugin_message(const char* err) {
+  return err[0] != '\0' ? clean_line(err) : "(no message)";
+}
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
@@ -255,8 +263,7 @@ std::unique_ptr<ControllerPlugin> ControllerPlugin::load(const std::string& name
   plugin->err_[kPluginErrorBufferSize - 1] = '\0';
   if (inst == nullptr) {
     throw PluginError("controller plugin '" + plugin->name_ + "' (" + path.string() +
-                      ") failed to create its controller: " +
-                      (plugin->err_[0] != '\0' ? plugin->err_ : "(no message)"));
+                      ") failed to create its controller: " + plugin_message(plugin->err_));
   }
   return plugin;
 }
@@ -306,8 +313,7 @@ void ControllerPlugin::checked_call(const char* call, F&& f) const {
   const int rc = guarded_call(call, std::forward<F>(f));
   if (rc != USVSIM_OK) {
     throw PluginError("controller plugin '" + name_ + "' (" + path_.string() + ") " + call +
-                      " failed (" + status_name(rc) +
-                      "): " + (err_[0] != '\0' ? err_ : "(no message)"));
+                      " failed (" + status_name(rc) + "): " + plugin_message(err_));
   }
 }
 
@@ -356,8 +362,7 @@ std::shared_ptr<const ControllerState> ControllerPlugin::save_state() const {
   });
   if (copy == nullptr) {
     throw PluginError("controller plugin '" + name_ + "' (" + path_.string() +
-                      ") failed to create the instance of a saved state: " +
-                      (err_[0] != '\0' ? err_ : "(no message)"));
+                      ") failed to create the instance of a saved state: " + plugin_message(err_));
   }
   // Our own reference to the library, for the saved instance's destroy().
   void* handle = dlopen(path_.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
@@ -396,8 +401,8 @@ void ControllerPlugin::step(const usvsim_controller_input& in, usvsim_controller
     return descriptor_->step(instance_, &in_, &out, err_, kPluginErrorBufferSize);
   });
   if (rc != USVSIM_OK) {
-    const std::string msg = std::string("step failed (") + status_name(rc) +
-                            "): " + (err_[0] != '\0' ? err_ : "(no message)") + ",";
+    const std::string msg =
+        std::string("step failed (") + status_name(rc) + "): " + plugin_message(err_) + ",";
     fail_step(msg.c_str(), in.t, in.step_index);
   }
   if ((out.flags & (USVSIM_OUT_FORCES | USVSIM_OUT_THRUSTERS)) == 0u) {

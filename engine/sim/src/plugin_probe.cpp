@@ -1,6 +1,7 @@
 // The plugin listing (list_plugins): each library found on the search path is opened in a
 // child process, so that a library that crashes, exits or hangs while loading fails its own entry.
 #include "plugin_host_internal.hpp"
+#include "usvsim/outside_text.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -65,10 +66,10 @@ void read_probe_reply(const fs::path& p, const std::string& msg, bool timed_out,
   if (!msg.empty() && parts[0] == "1" && parts.size() == 4) {
     info.abi_version = static_cast<uint32_t>(std::strtoul(parts[1].c_str(), nullptr, 10));
     if (!parts[2].empty()) info.name = parts[2];
-    info.description = parts[3];
+    info.description = clean_line(parts[3]);
     info.compatible = true;
   } else if (!msg.empty() && parts[0] == "0" && parts.size() >= 2) {
-    info.error = parts[1];
+    info.error = clean_line(parts[1]);
   } else if (timed_out) {
     info.error = "'" + p.string() + "' did not finish loading within " +
                  std::to_string(timeout_ms / 1000) + " s (killed)";

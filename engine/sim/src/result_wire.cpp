@@ -4,6 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "usvsim/outside_text.hpp"
+
 namespace usvsim::result_wire {
 
 namespace {
@@ -58,9 +60,7 @@ std::string encode(const RunResult& r) {
   put(s, r.wall_time_s);
   put(s, r.real_time_factor);
   const RunMetrics& m = r.metrics;
-  for (double v : {m.rms_xte_m, m.max_xte_m, m.motor_Ah, m.total_Ah, m.completion_time_s,
-                   m.control_effort_Ns, m.motor_Wh, m.total_Wh, m.path_time_s})
-    put(s, v);
+  for (const auto& f : kRunMetricFields) put(s, m.*f.member);
   put<uint64_t>(s, m.saturation_fraction.size());
   for (double v : m.saturation_fraction) put(s, v);
   put(s, m.collisions);
@@ -83,9 +83,7 @@ RunResult decode(const std::string& s) {
   r.wall_time_s = rd.get<double>();
   r.real_time_factor = rd.get<double>();
   RunMetrics& m = r.metrics;
-  for (double* v : {&m.rms_xte_m, &m.max_xte_m, &m.motor_Ah, &m.total_Ah, &m.completion_time_s,
-                    &m.control_effort_Ns, &m.motor_Wh, &m.total_Wh, &m.path_time_s})
-    *v = rd.get<double>();
+  for (const auto& f : kRunMetricFields) m.*f.member = rd.get<double>();
   const auto n = rd.get<uint64_t>();
   if (n > 64) throw std::runtime_error("bad result");
   m.saturation_fraction.resize(n);
@@ -94,7 +92,8 @@ RunResult decode(const std::string& s) {
   m.completed = rd.get<uint8_t>() != 0;
   r.completed = rd.get<uint8_t>() != 0;
   r.failed = rd.get<uint8_t>() != 0;
-  r.failure_reason = rd.str();
+  // Bytes from another process, which a plugin ran in: made one clean line again.
+  r.failure_reason = clean_line(rd.str(), 1u << 16);
   if (rd.get<uint64_t>() != kMagic || rd.pos != s.size()) throw std::runtime_error("bad result");
   return r;
 }

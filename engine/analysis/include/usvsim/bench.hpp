@@ -25,6 +25,8 @@ struct BenchOptions {
   std::optional<double> duration;  // s, overrides every run's duration
   bool keep_telemetry = true;      // DIR/runs/<case>/<controller>/rep<i>/telemetry.csv
   bool progress = true;            // progress on stderr (a line per run when not a tty)
+  bool figures = false;            // report.md links the figures tools/report.py draws in
+                                   // DIR/figures (the caller draws them)
   double timeout_s = 600.0;        // wall-clock limit of one run (its child is killed); 0: none
   // Sharding (--shard K/N): only the runs whose plan index i has i % shard_count ==
   // shard_index - 1 (1 <= shard_index <= shard_count). The partition depends only on the
@@ -64,15 +66,28 @@ struct BenchReport {
 // it is cut to 100 characters. Output paths built from it stay inside their folder.
 std::string safe_file_component(const std::string& name);
 
-// Expands the suite into runs (applying repeats/filter), without running them.
+// The most runs a plan may have (cases x controllers x repetitions after the filter): each
+// planned run holds its paths and result in memory while the bench runs.
+inline constexpr size_t kMaxPlannedRuns = 100000;
+
+// A plan over kMaxPlannedRuns: the message gives the plan's size, its factors and the limit.
+struct BenchPlanError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Expands the suite into runs (applying repeats/filter), without running them. Throws
+// BenchPlanError, before allocating, when the plan would exceed kMaxPlannedRuns.
 std::vector<BenchRun> plan_bench(const SuiteSpec& suite, const BenchOptions& options);
 
 // Runs the plan. Never throws for a failing run: it is recorded as failed with its reason.
 BenchReport run_bench(const SuiteSpec& suite, const BenchOptions& options);
 
-// Writes results.csv, summary.csv and report.md into options.out_dir.
+// Writes results.csv, summary.csv, stats.csv and report.md into options.out_dir.
 void write_bench_outputs(const SuiteSpec& suite, const BenchOptions& options,
                          const BenchReport& report);
+// Writes report.md alone (again: after the figures could not be drawn, with figures off).
+void write_bench_report_md(const SuiteSpec& suite, const BenchOptions& options,
+                           const BenchReport& report);
 
 // The summary table printed on the terminal (per case x controller: means and the change
 // of each controller against the `pid` baseline).

@@ -25,7 +25,8 @@ struct MeanCI {
 
 // Percentile bootstrap of the mean: `resamples` resamples with replacement drawn with a
 // splitmix64 generator from `seed`; the interval is the (1-level)/2 and (1+level)/2
-// quantiles of the resampled means (linear interpolation between order statistics).
+// quantiles of the resampled means (linear interpolation between order statistics). NaN values
+// (metrics without data) are left out: n counts the others.
 MeanCI bootstrap_mean_ci(const std::vector<double>& values, uint64_t seed, int resamples = 10000,
                          double level = 0.95);
 
@@ -39,7 +40,8 @@ struct PairedTest {
   double n_for_power80 = 0.0;  // pairs for 80 % power at this difference (t-corrected)
 };
 
-// Student's paired t-test of mean(a - b) = 0, a and b of equal length (pairs).
+// Student's paired t-test of mean(a - b) = 0, a and b of equal length (pairs). A pair with a NaN
+// (a metric without data) is left out: n counts the others.
 PairedTest paired_t_test(const std::vector<double>& a, const std::vector<double>& b,
                          double level = 0.95);
 

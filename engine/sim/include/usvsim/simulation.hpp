@@ -77,18 +77,17 @@ struct RunResult {
 
 // A run's summary fields by name, in the order summary.json lists them: the one table behind
 // summary.json (write_summary_json) and the Python module's Simulation.result(). f(name, value)
-// for each, value a std::string, uint64_t, double, std::vector<double>, int or bool.
-// with_path_time: path_time_s after the scalar metrics (the Python result has it, summary.json
-// does not). failure_reason is not in it: summary.json writes it for a failed run only, the
-// Python result always.
+// for each, value a std::string, uint64_t, double, std::vector<double>, int or bool; the scalar
+// metrics are kRunMetricFields' (usvsim/metrics.hpp), NaN where a run has no data.
+// failure_reason is not in it: summary.json writes it for a failed run only, the Python result
+// always.
 template <class F>
-void for_each_summary_field(const RunResult& r, F&& f, bool with_path_time = false) {
+void for_each_summary_field(const RunResult& r, F&& f) {
   // What ran and for how long, the metrics, and how it ended (a group a statement).
   f("scenario", r.scenario), f("controller", r.controller), f("seed", r.seed);
   f("sim_time_s", r.sim_time_s), f("wall_time_s", r.wall_time_s);
   f("real_time_factor", r.real_time_factor);
   for_each_scalar_metric(r.metrics, f);
-  if (with_path_time) f("path_time_s", r.metrics.path_time_s);
   f("saturation_fraction", r.metrics.saturation_fraction), f("collisions", r.metrics.collisions);
   f("completed", r.completed), f("failed", r.failed);
 }
