@@ -2,7 +2,9 @@
 // the source tree's scenarios/ and assets/ (so the relative base/vessel/map references of a
 // mutated shipped scenario resolve), then loaded as a scenario, a suite, a harbour map and
 // a vessel asset. A ConfigError is the expected outcome for bad input; anything else (a
-// crash, a sanitizer report, another exception type escaping) is a finding.
+// crash, a sanitizer report, another exception type escaping) is a finding. The same input,
+// parsed as JSON, goes through `bench merge`'s shard manifest check, whose bad-input outcome is
+// std::invalid_argument (tests/fuzz/corpus/shard_manifest.json seeds it).
 #include <unistd.h>
 
 #include <cstddef>
@@ -10,9 +12,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "shard_manifest_check.hpp"
 #include "usvsim/map.hpp"
 #include "usvsim/mission.hpp"
 #include "usvsim/scenario.hpp"
@@ -62,5 +68,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   expect_config_error_only([] { (void)usvsim::load_suite(g_input); });
   expect_config_error_only([] { (void)usvsim::load_map(g_input); });
   expect_config_error_only([] { (void)usvsim::load_vessel(g_input); });
+  const auto j = nlohmann::json::parse(data, data + size, nullptr, false);
+  if (!j.is_discarded()) {
+    try {
+      usvsim::check_shard_manifest(j, "fuzz_input.json", 100000);
+    } catch (const std::invalid_argument&) {
+    }
+  }
   return 0;
 }
