@@ -79,7 +79,8 @@ def main():
                 row += f" {d} |"
             else:
                 row += " — |"
-        row += f" {float(s['completion_time_s_mean']):.1f} |"
+        t = s["completion_time_s_mean"]  # empty when no run has the value
+        row += f" {float(t):.1f} |" if t else " — |"
         print(row)
     return 0
 

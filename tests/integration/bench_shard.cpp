@@ -209,7 +209,9 @@ TEST(BenchShard, MergeRefusesTamperedValuesNamingFileAndField) {
        "the value 0x1p+1 (2) is above 1"},
       {"runs[0].failed", [](auto& j) { j["runs"][0].erase("failed"); }, nullptr, "missing"},
       {"planned_runs", [](auto& j) { j["planned_runs"] = "@"; }, "1e30", "expected an integer"},
-      {"wall_time_s", [](auto& j) { j["wall_time_s"] = -1.0; }, nullptr, "expected a finite"},
+      {"wall_time_s", [](auto& j) { j["wall_time_s"] = -1.0; }, nullptr,
+       "expected a number of seconds in [0, 1e9], got -1.0"},
+      {"timeout_s", [](auto& j) { j["timeout_s"] = "@"; }, "1e300", "expected a number of seconds"},
   };
   for (const auto& t : tampers) {
     nlohmann::json j = good;

@@ -50,11 +50,11 @@ class Fields {
                           "], got " + shown(v));
     }
   }
-  // A finite JSON number >= 0.
+  // A finite JSON number of seconds in [0, 1e9] (31 years: any real wall time or timeout).
   void seconds(const char* key) const {
     const json& v = at(key);
-    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0)
-      fail(name(key), "expected a finite number >= 0, got " + shown(v));
+    if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1e9))
+      fail(name(key), "expected a number of seconds in [0, 1e9], got " + shown(v));
   }
   // A finite C99 hex float string ("0x1.8p+1") in [lo, hi], or null where `nullable`.
   void hex(const char* key, double lo, double hi, bool nullable) const {
