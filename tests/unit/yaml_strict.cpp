@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/scenario_files.hpp"
 #include "usvsim/scenario.hpp"
 #include "usvsim/yaml_reader.hpp"
 
@@ -20,21 +21,8 @@ namespace {
 
 const fs::path kSrc = USVSIM_SOURCE_DIR;
 
-fs::path write(const std::string& name, const std::string& text) {
-  const fs::path d = fs::path(USVSIM_TEST_TMP);
-  fs::create_directories(d);
-  std::ofstream(d / name) << text;
-  return d / name;
-}
-
-std::string first_error(const fs::path& f) {
-  try {
-    (void)usvsim::load_scenario(f);
-  } catch (const usvsim::ConfigError& e) {
-    return e.diagnostics().front().str();
-  }
-  return "";
-}
+using usvsim_test::first_error;
+using usvsim_test::write;
 
 const std::string kBase = "base: " + (kSrc / "scenarios/paper/calm.yaml").string() + "\n";
 
