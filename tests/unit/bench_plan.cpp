@@ -12,6 +12,7 @@
 
 #include "support/cli.hpp"
 #include "usvsim/bench.hpp"
+#include "usvsim/metrics.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -204,8 +205,14 @@ TEST(BenchOutputs, AControllerWhoseRunsAllFailedHasNoMean) {
   rep.failed = 2;
   usvsim::write_bench_outputs(suite, o, rep);
   const std::string results = slurp(o.out_dir / "results.csv");
-  EXPECT_THAT(results, HasSubstr("calm,adrc,1,12,,,,,,,,,,,,0,0,1,"));  // crash: empty cells
-  EXPECT_THAT(results, HasSubstr("calm,adrc,0,11,1,2,3,3.5,"));         // in-process: kept
+  // crash: an empty cell for each results.csv metric and saturation column
+  std::string crash_row = "calm,adrc,1,12,";
+  for (const auto& f : usvsim::kRunMetricFields) {
+    if ((f.shown & usvsim::kNotInResults) == 0) crash_row += ",";
+  }
+  crash_row += ",,,0,0,1,";  // three thrusters' saturation, collisions, completed, failed
+  EXPECT_THAT(results, HasSubstr(crash_row));
+  EXPECT_THAT(results, HasSubstr("calm,adrc,0,11,1,2,3,3.5,"));  // in-process: kept
   const std::string summary = slurp(o.out_dir / "summary.csv");
   EXPECT_THAT(summary, HasSubstr("calm,adrc,2,2,,,,,"));
   EXPECT_THAT(slurp(o.out_dir / "stats.csv"), HasSubstr("calm,adrc,rms_xte_m,0,,,,pid,0,"));
