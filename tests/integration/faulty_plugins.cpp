@@ -58,6 +58,22 @@ void PrintTo(const Fault& f, std::ostream* os) { *os << f.plugin; }
 
 class FaultyPlugin : public ::testing::TestWithParam<Fault> {};
 
+// The reason a run must give. In an AddressSanitizer build the big error-buffer overrun (a
+// memset of err_len + 8192 bytes) is caught by ASan's memset interceptor, which checks the whole
+// range before writing: when the range beyond the host's guard page is memory ASan holds as
+// poisoned, ASan reports the overflow and aborts before the write reaches the guard page. Both
+// are the same overrun stopped inside the step; either reason names the plugin, the call and t.
+::testing::Matcher<std::string> reason_of(const Fault& f) {
+#if defined(__SANITIZE_ADDRESS__)
+  if (std::string(f.plugin) == "faulty_err_overrun_big") {
+    return ::testing::AnyOf(
+        HasSubstr(f.reason),
+        HasSubstr("plugin faulty_err_overrun_big: SIGABRT in step at t = 3.00 s"));
+  }
+#endif
+  return HasSubstr(f.reason);
+}
+
 TEST_P(FaultyPlugin, RunFailsWithReasonAndKeepsWellFormedTelemetry) {
   const Fault f = GetParam();
   const fs::path dir = tmp(std::string("run_") + f.plugin);
@@ -67,11 +83,11 @@ TEST_P(FaultyPlugin, RunFailsWithReasonAndKeepsWellFormedTelemetry) {
              dir / "log.txt");
   const std::string log = slurp(dir / "log.txt");
   EXPECT_EQ(rc, 1) << log;
-  EXPECT_THAT(log, HasSubstr(f.reason));
+  EXPECT_THAT(log, reason_of(f));
   const auto j = nlohmann::json::parse(slurp(dir / "out/summary.json"));
   EXPECT_FALSE(j["completed"].get<bool>());
   EXPECT_TRUE(j["failed"].get<bool>());
-  EXPECT_THAT(j["failure_reason"].get<std::string>(), HasSubstr(f.reason));
+  EXPECT_THAT(j["failure_reason"].get<std::string>(), reason_of(f));
   if (std::string(f.plugin) == "faulty_ctor") {
     EXPECT_FALSE(fs::exists(dir / "out/telemetry.csv"));  // it never got to the first row
   } else {
