@@ -153,8 +153,8 @@ Clearance min_clearance(const Path& path, const HarbourMap& map) {
     out.quay = q;
     // Where: the first point of the segment within (1 + 1e-9) d of the quay, 1e-12 m at d = 0
     // (the bisection's tolerance above the exact minimum: rounding of the distances).
-    const double tol = std::max(1e-9 * d, 1e-12);
-    const double t = first_bad(seg, map, [&](double x) { return x <= d + tol; });
+    const double limit = d + std::max(1e-9 * d, 1e-12);
+    const double t = first_bad(seg, map, [limit](double x) { return x <= limit; });
     out.s = seg.s0 + t;
     out.where_N = point_at(seg, t);
   }
