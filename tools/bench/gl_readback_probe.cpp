@@ -63,7 +63,8 @@ GLuint program() {
       "for (int i = 0; i < 8; ++i) s += sin(q.x * 0.01 * float(i) + q.y * 0.02); "
       "c = vec4(fract(s), fract(q.x / 97.0), fract(q.y / 31.0), 1.0); }";
   const GLuint p = glCreateProgram();
-  for (auto [kind, src] : {std::pair{GL_VERTEX_SHADER, vs}, std::pair{GL_FRAGMENT_SHADER, fs}}) {
+  for (auto [kind, src] : {std::pair<GLenum, const char*>{GL_VERTEX_SHADER, vs},
+                           std::pair<GLenum, const char*>{GL_FRAGMENT_SHADER, fs}}) {
     const GLuint s = glCreateShader(kind);
     glShaderSource(s, 1, &src, nullptr);
     glCompileShader(s);
