@@ -1,6 +1,7 @@
-// The host's vessel constants of a plugin input for a vessel asset, as engine/sim/src/simulation.cpp
-// fills them; the mixer geometry is the V2500's derived one (assets/vessels/v2500.yaml): it only
-// sets the controllers' force limits here. Shared by the controller unit tests.
+// The host's vessel constants of a plugin input for a vessel asset, as
+// engine/sim/src/simulation.cpp fills them; the mixer geometry is the V2500's derived one
+// (assets/vessels/v2500.yaml): it only sets the controllers' force limits here. Shared by the
+// controller unit tests.
 #pragma once
 
 #include <cmath>

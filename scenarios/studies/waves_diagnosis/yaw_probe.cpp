@@ -1,8 +1,10 @@
 // yaw_probe (docs/studies/waves_diagnosis.md, section 3): the V2500 at constant thrust in a PM
-// sea from the north, heading held by a stiff yaw spring (2 s period) or free; prints each hull term's yaw moment and
-// sway force (mean, std) over 270 s after a 30 s start, and writes /tmp/wd/probe/series.csv.
-// Diagnosis tool, not built by CMake. Build (from the repository root, after /work/wt/build.sh):
-//   mkdir -p /tmp/wd/probe && c++ -std=gnu++20 -O2 -Iengine/config/include -Iengine/planning/include -Iengine/sim/include -Ihydro/include \
+// sea from the north, heading held by a stiff yaw spring (2 s period) or free; prints each hull
+// term's yaw moment and sway force (mean, std) over 270 s after a 30 s start, and writes
+// /tmp/wd/probe/series.csv. Diagnosis tool, not built by CMake. Build (from the repository root,
+// after /work/wt/build.sh):
+//   mkdir -p /tmp/wd/probe && c++ -std=gnu++20 -O2 -Iengine/config/include
+//   -Iengine/planning/include -Iengine/sim/include -Ihydro/include \
 //     -Icontrollers/include -isystem /usr/include/eigen3 \
 //     scenarios/studies/waves_diagnosis/yaw_probe.cpp -o /tmp/wd/probe/yaw_probe \
 //     build/lib/static/libusvsim_sim.a build/lib/static/libusvsim_planning.a \
