@@ -201,3 +201,16 @@ TEST(YamlStrict, ShippedScenariosStillLoad) {
 }
 
 }  // namespace
+
+namespace {
+
+// A controller config whose key is a map (a flow map typed with a comma for a colon) is a
+// positioned error, not a yaml-cpp conversion exception.
+TEST(StrictYaml, AControllerConfigKeyThatIsAMapIsAnError) {
+  const auto f = write("config_map_key.yaml",
+                       kBase + "controller:\n  plugin: pid\n  config: {surge, {kp: 800}}\n");
+  EXPECT_THAT(first_error(f),
+              HasSubstr("controller parameter names must be plain keys, not lists or maps"));
+}
+
+}  // namespace

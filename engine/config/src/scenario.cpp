@@ -170,6 +170,14 @@ void read_guidance(MapReader m, GuidanceParams& g) {
   m.finish();
 }
 
+// True when every key of the map `n` is a scalar (a name); a list or map as a key has no name.
+bool scalar_keys(const YAML::Node& n) {
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    if (!it->first.IsScalar()) return false;
+  }
+  return true;
+}
+
 void read_controller(MapReader m, std::optional<ControllerSpec>& out) {
   ControllerSpec c = out.value_or(ControllerSpec{});
   c.where = {m.file().path().string(), m.mark().line + 1, m.mark().column + 1, ""};
@@ -190,6 +198,10 @@ void read_controller(MapReader m, std::optional<ControllerSpec>& out) {
           c.config_yaml.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(c.config_yaml);
       if (cfg.IsMap()) {
         for (auto it = cfg.begin(); it != cfg.end(); ++it) {
+          if (!it->first.IsScalar() || (it->second.IsMap() && !scalar_keys(it->second))) {
+            m.error("config", "controller parameter names must be plain keys, not lists or maps");
+            break;
+          }
           const std::string key = it->first.as<std::string>();
           if (it->second.IsMap() && merged[key].IsMap()) {
             for (auto jt = it->second.begin(); jt != it->second.end(); ++jt) {
